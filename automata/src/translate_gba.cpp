@@ -538,19 +538,7 @@ void restrict_to(Gba& gba, const std::vector<bool>& keep) {
 /// taken infinitely often by an accepting run (no marks). Both help merging.
 bool prune(Gba& gba) {
   const std::size_t n = gba.out.size();
-  std::vector<bool> reachable(n, false);
-  std::vector<std::uint32_t> stack(gba.initial.begin(), gba.initial.end());
-  for (std::uint32_t s : stack) reachable[s] = true;
-  while (!stack.empty()) {
-    const std::uint32_t s = stack.back();
-    stack.pop_back();
-    for (const GbaEdge& e : gba.out[s]) {
-      if (!reachable[e.to]) {
-        reachable[e.to] = true;
-        stack.push_back(e.to);
-      }
-    }
-  }
+  const std::vector<bool> reachable = reachable_from(gba.out, gba.initial);
   const Components scc = strongly_connected(gba.out, [](const GbaEdge& e) { return e.to; });
   std::vector<std::uint64_t> inner_marks(scc.count, 0);
   std::vector<bool> nontrivial(scc.count, false);

@@ -44,19 +44,7 @@ void restrict_to(BaGraph& ba, const std::vector<bool>& keep) {
 /// throughout (both so that more states compare equal when merging).
 bool prune(BaGraph& ba) {
   const std::size_t n = ba.out.size();
-  std::vector<bool> reachable(n, false);
-  std::vector<std::uint32_t> stack(ba.initial.begin(), ba.initial.end());
-  for (std::uint32_t s : stack) reachable[s] = true;
-  while (!stack.empty()) {
-    const std::uint32_t s = stack.back();
-    stack.pop_back();
-    for (const BaEdge& e : ba.out[s]) {
-      if (!reachable[e.to]) {
-        reachable[e.to] = true;
-        stack.push_back(e.to);
-      }
-    }
-  }
+  const std::vector<bool> reachable = reachable_from(ba.out, ba.initial);
   const Components scc = strongly_connected(ba.out, [](const BaEdge& e) { return e.to; });
   std::vector<bool> nontrivial(scc.count, false);
   std::vector<bool> has_accepting(scc.count, false);

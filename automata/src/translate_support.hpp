@@ -144,6 +144,27 @@ Components strongly_connected(const std::vector<std::vector<Edge>>& out, Target 
   return result;
 }
 
+/// The vertices reachable from `initial` in a graph given by out-edge lists (`edge.to` is the
+/// target), by an iterative depth-first search: the first step of every SCC-based pruning.
+template <class Edge>
+std::vector<bool> reachable_from(const std::vector<std::vector<Edge>>& out,
+                                 const std::vector<std::uint32_t>& initial) {
+  std::vector<bool> reachable(out.size(), false);
+  std::vector<std::uint32_t> stack(initial.begin(), initial.end());
+  for (std::uint32_t s : stack) reachable[s] = true;
+  while (!stack.empty()) {
+    const std::uint32_t s = stack.back();
+    stack.pop_back();
+    for (const Edge& e : out[s]) {
+      if (!reachable[e.to]) {
+        reachable[e.to] = true;
+        stack.push_back(e.to);
+      }
+    }
+  }
+  return reachable;
+}
+
 /// Successor lists as plain vertex numbers.
 inline Components strongly_connected(const std::vector<std::vector<std::uint32_t>>& successors) {
   return strongly_connected(successors, [](std::uint32_t w) { return w; });

@@ -21,30 +21,15 @@
 #include <string>
 #include <vector>
 
+#include "support/property.hpp"
+
 using namespace tlmp::abstraction;
 
 namespace {
 
 const std::filesystem::path kWorldsDir = std::filesystem::path(TLMP_BENCHMARKS_DIR) / ".." / "worlds";
 
-/// Runs a RapidCheck property at least `min_cases` times (as tests/logic/print.cpp does);
-/// RC_PARAMS can still raise the count or fix the seed.
-template <typename Testable>
-void check_property(const std::string& description, int min_cases, Testable&& testable) {
-  SECTION(description) {
-    rc::detail::TestParams params = rc::detail::configuration().testParams;
-    params.maxSuccess = std::max(params.maxSuccess, min_cases);
-    rc::detail::TestMetadata metadata;
-    metadata.id = description;
-    metadata.description = description;
-    const auto result = rc::detail::checkTestable(std::forward<Testable>(testable), metadata, params);
-    std::ostringstream message;
-    rc::detail::printResultMessage(result, message);
-    INFO(message.str());
-    REQUIRE(result.template is<rc::detail::SuccessResult>());
-    CHECK(result.template get<rc::detail::SuccessResult>().numSuccess >= min_cases);
-  }
-}
+using tlmp::test::check_property;
 
 Workspace parse(const std::string& json) { return parse_world(json, "world.json"); }
 

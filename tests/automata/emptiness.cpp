@@ -30,6 +30,8 @@
 #include "tlmp/logic/random.hpp"
 #include "tlmp/logic/semantics.hpp"
 
+#include "support/property.hpp"
+
 using tlmp::automata::accepts;
 using tlmp::automata::Buchi;
 using tlmp::automata::Cube;
@@ -59,25 +61,7 @@ Cube cube(const Buchi& a, std::initializer_list<const char*> pos,
   return c;
 }
 
-/// Runs a RapidCheck property at least `min_cases` times (rc::prop's default is 100); RC_PARAMS
-/// can still raise the count or fix the seed.
-template <typename Testable>
-void check_property(const std::string& description, int min_cases, Testable&& testable) {
-  SECTION(description) {
-    rc::detail::TestParams params = rc::detail::configuration().testParams;
-    params.maxSuccess = std::max(params.maxSuccess, min_cases);
-    rc::detail::TestMetadata metadata;
-    metadata.id = description;
-    metadata.description = description;
-    const auto result =
-        rc::detail::checkTestable(std::forward<Testable>(testable), metadata, params);
-    std::ostringstream message;
-    rc::detail::printResultMessage(result, message);
-    INFO(message.str());
-    REQUIRE(result.template is<rc::detail::SuccessResult>());
-    CHECK(result.template get<rc::detail::SuccessResult>().numSuccess >= min_cases);
-  }
-}
+using tlmp::test::check_property;
 
 // ---- random automata (drawn through RapidCheck so that failures shrink) ----
 

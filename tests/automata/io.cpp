@@ -35,6 +35,8 @@
 #include "tlmp/logic/random.hpp"
 #include "tlmp/logic/semantics.hpp"
 
+#include "support/property.hpp"
+
 using namespace tlmp::automata;
 using tlmp::logic::Formula;
 using tlmp::logic::LassoWord;
@@ -64,25 +66,7 @@ Buchi never(std::string_view text) {
   return expect_automaton(read_never_claim(text), text);
 }
 
-/// Runs a RapidCheck property at least `min_cases` times (rc::prop's default is 100); RC_PARAMS
-/// can still raise the count or fix the seed.
-template <typename Testable>
-void check_property(const std::string& description, int min_cases, Testable&& testable) {
-  SECTION(description) {
-    rc::detail::TestParams params = rc::detail::configuration().testParams;
-    params.maxSuccess = std::max(params.maxSuccess, min_cases);
-    rc::detail::TestMetadata metadata;
-    metadata.id = description;
-    metadata.description = description;
-    const auto result =
-        rc::detail::checkTestable(std::forward<Testable>(testable), metadata, params);
-    std::ostringstream message;
-    rc::detail::printResultMessage(result, message);
-    INFO(message.str());
-    REQUIRE(result.template is<rc::detail::SuccessResult>());
-    CHECK(result.template get<rc::detail::SuccessResult>().numSuccess >= min_cases);
-  }
-}
+using tlmp::test::check_property;
 
 /// An automaton as comparable data: edges as a set of (from, to, pos, neg).
 struct Shape {

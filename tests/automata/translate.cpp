@@ -33,6 +33,8 @@
 #include "tlmp/logic/random.hpp"
 #include "tlmp/logic/semantics.hpp"
 
+#include "support/property.hpp"
+
 using tlmp::automata::accepts;
 using tlmp::automata::Buchi;
 using tlmp::automata::Edge;
@@ -118,25 +120,7 @@ std::vector<LassoWord> words(Draw& d, const std::vector<std::vector<std::string>
   return ws;
 }
 
-/// Runs a RapidCheck property at least `min_cases` times (rc::prop's default is 100); RC_PARAMS
-/// can still raise the count or fix the seed.
-template <typename Testable>
-void check_property(const std::string& description, int min_cases, Testable&& testable) {
-  SECTION(description) {
-    rc::detail::TestParams params = rc::detail::configuration().testParams;
-    params.maxSuccess = std::max(params.maxSuccess, min_cases);
-    rc::detail::TestMetadata metadata;
-    metadata.id = description;
-    metadata.description = description;
-    const auto result =
-        rc::detail::checkTestable(std::forward<Testable>(testable), metadata, params);
-    std::ostringstream message;
-    rc::detail::printResultMessage(result, message);
-    INFO(message.str());
-    REQUIRE(result.template is<rc::detail::SuccessResult>());
-    CHECK(result.template get<rc::detail::SuccessResult>().numSuccess >= min_cases);
-  }
-}
+using tlmp::test::check_property;
 
 /// The oracle property: the automaton of f accepts exactly the words on which f holds.
 void check_oracle(const TranslateOptions& options,

@@ -2,6 +2,7 @@
 // disconnected-free-space warning, SVG output, and exit status 2 with `tlmp: error: …` for bad
 // worlds, bad options and unwritable SVG paths.
 #include <catch2/catch.hpp>
+#include "support/run_tlmp.hpp"
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,51 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path scratch_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("tlmp-cli-triangulate-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-Run tlmp(const std::vector<std::string>& args) {
-  const fs::path out = scratch_dir() / "out", err = scratch_dir() / "err";
-  std::string command = shell_quote(TLMP_BINARY);
-  for (const auto& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string());
-  const int raw = std::system(command.c_str());
-  Run r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-fs::path write_file(const std::string& name, const std::string& content) {
-  const fs::path p = scratch_dir() / name;
-  std::ofstream(p) << content;
-  return p;
-}
+using cli_test::Run;
+using cli_test::tlmp;
+using cli_test::write_file;
+using cli_test::scratch_dir;
+using cli_test::slurp;
 
 const std::string kRoom = R"({
   "name": "room",

@@ -22,6 +22,8 @@
 #include "tlmp/logic/random.hpp"
 #include "tlmp/logic/semantics.hpp"
 
+#include "support/property.hpp"
+
 using tlmp::logic::Formula;
 using tlmp::logic::Op;
 using tlmp::logic::Syntax;
@@ -169,25 +171,7 @@ std::size_t count_operator(Formula f, Op op) {
   return n;
 }
 
-/// Runs a RapidCheck property at least `min_cases` times (rc::prop's default is 100); RC_PARAMS
-/// can still raise the count or fix the seed.
-template <typename Testable>
-void check_property(const std::string& description, int min_cases, Testable&& testable) {
-  SECTION(description) {
-    rc::detail::TestParams params = rc::detail::configuration().testParams;
-    params.maxSuccess = std::max(params.maxSuccess, min_cases);
-    rc::detail::TestMetadata metadata;
-    metadata.id = description;
-    metadata.description = description;
-    const auto result =
-        rc::detail::checkTestable(std::forward<Testable>(testable), metadata, params);
-    std::ostringstream message;
-    rc::detail::printResultMessage(result, message);
-    INFO(message.str());
-    REQUIRE(result.template is<rc::detail::SuccessResult>());
-    CHECK(result.template get<rc::detail::SuccessResult>().numSuccess >= min_cases);
-  }
-}
+using tlmp::test::check_property;
 
 Formula random_formula_from_rc(const std::vector<std::string>& names, std::size_t max_size,
                                const tlmp::logic::OperatorWeights& weights = {}) {
