@@ -105,7 +105,8 @@ bool prune(BaGraph& ba) {
 
 /// Keeps an antichain of cubes under implication: a cube implying another is redundant.
 void drop_implied(std::vector<Cube>& cubes, const Guards& guards) {
-  std::vector<Cube> kept;
+  thread_local std::vector<Cube> kept;
+  kept.clear();
   for (Cube c : cubes) {
     bool redundant = false;
     for (Cube k : kept) redundant = redundant || guards.implies(c, k);
@@ -113,7 +114,7 @@ void drop_implied(std::vector<Cube>& cubes, const Guards& guards) {
     std::erase_if(kept, [&](Cube k) { return guards.implies(k, c); });
     kept.push_back(c);
   }
-  cubes = std::move(kept);
+  cubes.assign(kept.begin(), kept.end());
 }
 
 /// x & l | x & !l = x: merges one pair of cubes that differ only in the sign of one literal.
@@ -139,22 +140,24 @@ void simplify_edges(std::vector<BaEdge>& edges, const Guards& guards) {
   std::sort(edges.begin(), edges.end(), [](const BaEdge& a, const BaEdge& b) {
     return std::tie(a.to, a.guard) < std::tie(b.to, b.guard);
   });
-  std::vector<BaEdge> kept;
-  kept.reserve(edges.size());
-  std::vector<Cube> cubes;
+  // In place: a group of edges to one target never grows, so the write position stays behind
+  // the read position (this runs for every state in every refinement round: no allocation).
+  thread_local std::vector<Cube> cubes;
+  std::size_t write = 0;
   for (std::size_t i = 0; i < edges.size();) {
+    const std::uint32_t to = edges[i].to;
     std::size_t j = i;
     cubes.clear();
-    for (; j < edges.size() && edges[j].to == edges[i].to; ++j) cubes.push_back(edges[j].guard);
+    for (; j < edges.size() && edges[j].to == to; ++j) cubes.push_back(edges[j].guard);
     if (cubes.size() > 1) {
       drop_implied(cubes, guards);
       while (merge_adjacent(cubes)) drop_implied(cubes, guards);
       std::sort(cubes.begin(), cubes.end());
     }
-    for (Cube c : cubes) kept.push_back(BaEdge{c, edges[i].to});
+    for (Cube c : cubes) edges[write++] = BaEdge{c, to};
     i = j;
   }
-  edges = std::move(kept);
+  edges.resize(write);
 }
 
 /// Merges bisimilar states: the coarsest partition where states of a block agree on acceptance
