@@ -129,10 +129,8 @@ class MeshCriteria {
   double sine_bound_, edge_bound_, area_bound_;
 };
 
-/// Beyond about 20.7° Delaunay refinement is not guaranteed to terminate. Up to 30° it does in
-/// practice (a world with a 0.4° input angle still terminates at 34°, not at 35°: see
-/// docs/abstraction.md); beyond 30° we refuse rather than risk running forever.
-constexpr double kMaxMinAngle = 30;
+// kMaxMinAngle (workspace.hpp): a world with a 0.4° input angle still terminates at 34°, not at
+// 35° (docs/abstraction.md), so 30° leaves a margin.
 
 void check_options(const MeshOptions& options) {
   if (options.max_area && !(*options.max_area > 0 && std::isfinite(*options.max_area))) {
@@ -550,11 +548,11 @@ std::string point_text(const Point& x) {
   return out.str();
 }
 
-/// Observation preservation (Sec. III), checked rather than assumed: for every triangle and
-/// region, the vertices, the edge midpoints and the centroid are all in the closed region when
-/// the label holds it and none is strictly inside when it does not (up to the tolerance).
-void check_observation_preserving(const Triangulation& t, const std::vector<RegionShape>& regions,
-                                  const std::vector<std::string>& names, double tolerance) {
+/// The first triangle whose probe points contradict its label (see observation_violation).
+std::optional<std::string> first_violation(const Triangulation& t,
+                                           const std::vector<RegionShape>& regions,
+                                           const std::vector<std::string>& names,
+                                           double tolerance) {
   for (std::size_t id = 0; id < t.num_triangles(); ++id) {
     const Triangle& tri = t.triangles()[id];
     const auto& label = t.label_sets()[tri.label];
@@ -569,13 +567,28 @@ void check_observation_preserving(const Triangulation& t, const std::vector<Regi
       const Side forbidden = labelled ? Side::Outside : Side::Inside;
       for (const Point& p : probes) {
         if (regions[r].side(p, tolerance) != forbidden) continue;
-        throw TriangulationError("triangulation is not observation preserving: triangle " +
-                                 std::to_string(id) + (labelled ? " is labelled " : " is not labelled ") +
-                                 names[r] + " but its point " + point_text(p) + " is " +
-                                 (labelled ? "outside" : "inside") + " the region");
+        return "triangulation is not observation preserving: triangle " + std::to_string(id) +
+               (labelled ? " is labelled " : " is not labelled ") + names[r] + " but its point " +
+               point_text(p) + " is " + (labelled ? "outside" : "inside") + " the region";
       }
     }
   }
+  return std::nullopt;
+}
+
+std::vector<RegionShape> region_shapes(const Workspace& w) {
+  std::vector<RegionShape> regions;
+  for (const Region& r : w.regions) {
+    if (r.polygon.size() < 3) throw std::invalid_argument("triangulate: region " + r.name + " has no polygon");
+    regions.emplace_back(r.polygon);
+  }
+  return regions;
+}
+
+std::vector<std::string> region_names(const Workspace& w) {
+  std::vector<std::string> names;
+  for (const Region& r : w.regions) names.push_back(r.name);
+  return names;
 }
 
 }  // namespace
@@ -587,11 +600,7 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
     throw std::invalid_argument(
         "triangulate: the workspace has no free space (build it with make_workspace or load_world)");
   }
-  std::vector<RegionShape> regions;
-  for (const Region& r : w.regions) {
-    if (r.polygon.size() < 3) throw std::invalid_argument("triangulate: region " + r.name + " has no polygon");
-    regions.emplace_back(r.polygon);
-  }
+  const std::vector<RegionShape> regions = region_shapes(w);
   const double tolerance = world_tolerance(w);
 
   double cgal_seconds = 0;
@@ -620,15 +629,23 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
   }
 
   Triangulation result = convert(cdt, w, regions, tolerance);
-  std::vector<std::string> names;
-  for (const Region& r : w.regions) names.push_back(r.name);
-  check_observation_preserving(result, regions, names, tolerance);
+  if (auto violation = first_violation(result, regions, region_names(w), tolerance)) {
+    throw TriangulationError(*violation);
+  }
   if (stats) {
     stats->seconds_total = seconds_since(start);
     stats->seconds_cgal = cgal_seconds;
     stats->constraints = constraints;
   }
   return result;
+}
+
+std::optional<std::string> observation_violation(const Triangulation& t, const Workspace& w) {
+  if (t.region_names().size() != w.regions.size()) {
+    return "the triangulation has " + std::to_string(t.region_names().size()) +
+           " regions, the workspace " + std::to_string(w.regions.size());
+  }
+  return first_violation(t, region_shapes(w), region_names(w), world_tolerance(w));
 }
 
 }  // namespace tlmp::abstraction

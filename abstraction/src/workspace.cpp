@@ -63,8 +63,6 @@ using IRing = std::vector<IPoint>;
 
 /// Coordinates beyond this are a unit mistake, not a world (and keep exact arithmetic cheap).
 constexpr double kMaxCoordinate = 1e9;
-/// CGAL's Delaunay refinement is proven to terminate for angle bounds up to about 20.7°.
-constexpr double kMaxMinAngle = 20.7;
 /// A mesh needing more triangles than this cannot be held in memory (~100 bytes a triangle).
 constexpr double kMaxTriangles = 1e8;
 
@@ -976,7 +974,7 @@ void WorkspaceBuilder::check_mesh_values() const {
   positive(m.max_edge, "mesh.max_edge");
   if (!std::isfinite(m.min_angle) || m.min_angle < 0 || m.min_angle > kMaxMinAngle)
     report_.fail("mesh.min_angle",
-                 "must be between 0 and 20.7 degrees (Delaunay refinement terminates only up to about 20.7), got " +
+                 "must be between 0 and 30 degrees (refinement is proven to terminate up to 20.7), got " +
                      number_text(m.min_angle));
 }
 

@@ -757,3 +757,41 @@ TEST_CASE("random worlds: area, labels, neighbours, constraints and locate") {
     RC_ASSERT(t.num_triangles() > 0);
   });
 }
+
+TEST_CASE("observation_violation finds a mislabelled triangle and passes triangulate's output") {
+  const Workspace w = example_room();
+  const Triangulation t = triangulate(w, MeshOptions{});
+  CHECK_FALSE(observation_violation(t, w).has_value());
+  // The same triangles with one label changed: a triangle of area1 loses its label, and one
+  // triangle outside every region gains area1's.
+  std::vector<Triangle> triangles = t.triangles();
+  std::optional<std::size_t> inside_area1, outside_all;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const auto& set = t.label_sets()[triangles[i].label];
+    if (!inside_area1 && set == std::vector<std::uint32_t>{0}) inside_area1 = i;
+    if (!outside_all && set.empty()) outside_all = i;
+  }
+  REQUIRE(inside_area1);
+  REQUIRE(outside_all);
+  auto relabelled = [&](std::size_t id, std::uint32_t label) {
+    std::vector<Triangle> copy = triangles;
+    copy[id].label = label;
+    return Triangulation(t.vertices(), copy, t.region_names(), t.label_sets(), t.disjoint_regions());
+  };
+  const std::uint32_t area1_label = triangles[*inside_area1].label;
+  const auto lost = observation_violation(relabelled(*inside_area1, 0), w);
+  REQUIRE(lost);
+  CHECK_THAT(*lost, Catch::Matchers::Contains("triangle " + std::to_string(*inside_area1) +
+                                              " is not labelled area1") &&
+                        Catch::Matchers::Contains("inside the region"));
+  const auto gained = observation_violation(relabelled(*outside_all, area1_label), w);
+  REQUIRE(gained);
+  CHECK_THAT(*gained, Catch::Matchers::Contains("triangle " + std::to_string(*outside_all) +
+                                                " is labelled area1") &&
+                          Catch::Matchers::Contains("outside the region"));
+  Workspace fewer = w;
+  fewer.regions.pop_back();
+  const auto mismatch = observation_violation(t, fewer);
+  REQUIRE(mismatch);
+  CHECK_THAT(*mismatch, Catch::Matchers::Contains("4 regions, the workspace 3"));
+}

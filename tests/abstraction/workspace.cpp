@@ -576,15 +576,16 @@ TEST_CASE("mesh options") {
   CHECK(w.mesh.refines());
   CHECK_FALSE(parse(box_world()).mesh.refines());
   CHECK(parse(box_world(R"("mesh": {"min_angle": 20.7})")).mesh.min_angle == 20.7);
+  CHECK(parse(box_world(R"("mesh": {"min_angle": 30})")).mesh.min_angle == 30);
   check_messages({
       {box_world(R"("mesh": {"max_area": 0})"), "world.json: mesh.max_area: must be positive, got 0"},
       {box_world(R"("mesh": {"max_area": -1})"), "world.json: mesh.max_area: must be positive, got -1"},
       {box_world(R"("mesh": {"max_edge": 0})"), "world.json: mesh.max_edge: must be positive, got 0"},
-      {box_world(R"("mesh": {"min_angle": 20.8})"),
-       "world.json: mesh.min_angle: must be between 0 and 20.7 degrees (Delaunay refinement terminates only up to about "
-       "20.7), got 20.8"},
+      {box_world(R"("mesh": {"min_angle": 30.5})"),
+       "world.json: mesh.min_angle: must be between 0 and 30 degrees (refinement is proven to terminate up to "
+       "20.7), got 30.5"},
       {box_world(R"("mesh": {"min_angle": -1})"),
-       "world.json: mesh.min_angle: must be between 0 and 20.7 degrees (Delaunay refinement terminates only up to about "
+       "world.json: mesh.min_angle: must be between 0 and 30 degrees (refinement is proven to terminate up to "
        "20.7), got -1"},
       {box_world(R"("mesh": {"max_area": 1e-12})"),
        "world.json: mesh.max_area: 1e-12 is too small for this world: the mesh would need at least 8e+13 "
@@ -610,7 +611,7 @@ TEST_CASE("make_workspace rejects values no JSON file can hold") {
   CHECK(error_of(w) == "gen: mesh.max_area: not a finite number");
   w.mesh.max_area.reset();
   w.mesh.min_angle = nan;
-  CHECK(error_of(w).starts_with("gen: mesh.min_angle: must be between 0 and 20.7 degrees"));
+  CHECK(error_of(w).starts_with("gen: mesh.min_angle: must be between 0 and 30 degrees"));
 }
 
 TEST_CASE("make_workspace is idempotent") {

@@ -92,6 +92,14 @@ class Triangulation {
   std::vector<std::uint32_t> cell_triangles_;
 };
 
+/// Observation preservation (Sec. III), checked rather than assumed: for every triangle and
+/// region of `w`, the vertices, edge midpoints and centroid all lie in the closed region when the
+/// triangle's label holds the region, and none lies strictly inside it when the label does not
+/// (up to a tolerance relative to the world's size). The first violation as a message naming
+/// the triangle, the region and the point, or nothing. `triangulate` runs it on its output; the
+/// verify module runs it on any triangulation. Region names are matched by position.
+std::optional<std::string> observation_violation(const Triangulation& t, const Workspace& w);
+
 /// Thrown when the triangulation cannot be observation preserving or refinement fails.
 class TriangulationError : public std::runtime_error {
  public:

@@ -45,13 +45,19 @@ struct Region {
   std::vector<PolygonWithHoles> in_free_space;
 };
 
+/// The largest accepted min_angle, in degrees, for the world file, `triangulate` and the command
+/// line alike. Delaunay refinement is proven to terminate up to about 20.7° (CGAL's default
+/// bound); up to 30° it does in practice (docs/abstraction.md), beyond we refuse rather than risk
+/// running forever.
+inline constexpr double kMaxMinAngle = 30;
+
 /// Mesh options (`"mesh"` in the world file; the command line may override them).
 struct MeshOptions {
   /// Refine until no triangle is larger (absent: no area bound).
   std::optional<double> max_area;
   /// Refine until no edge is longer (absent: no length bound).
   std::optional<double> max_edge;
-  /// Minimum angle in degrees for Delaunay refinement (0: none; CGAL guarantees up to ~20.7).
+  /// Minimum angle in degrees for Delaunay refinement (0: none; at most kMaxMinAngle).
   double min_angle = 0;
   /// Any refinement requested at all.
   bool refines() const { return max_area || max_edge || min_angle > 0; }
