@@ -23,98 +23,17 @@ StateId state_id(std::size_t i) { return StateId(static_cast<std::uint32_t>(i));
 /// positive literals true is always one (a stored guard is satisfiable, so pos ∩ neg = ∅).
 Valuation letter_on(const Edge& e) { return e.guard.pos; }
 
-// ---- Tarjan (Tarjan 1972, "Depth-first search and linear graph algorithms") ----
-
-/// Tarjan's SCC algorithm with an explicit call stack: each frame is a state and the position
-/// of its next unexplored edge, so the depth of the search is bounded by memory, not by the
-/// thread's stack. Components are numbered as they are completed, i.e. in reverse topological
-/// order of the condensation. A visited state is on Tarjan's stack exactly while it has no
-/// component yet, so no separate on-stack flag is kept; the three numbers of a state sit
-/// together because the search touches them together.
-class Tarjan {
- public:
-  explicit Tarjan(const Buchi& a) : a_(a), nodes_(a.num_states()) {}
-
-  /// Explores everything reachable from `root` that is not numbered yet.
-  void run_from(StateId root) {
-    if (nodes_[root.index()].index != kNone) return;
-    discover(root.value());
-    while (!calls_.empty()) {
-      Frame& frame = calls_.back();
-      const auto edges = a_.out(state_id(frame.state));
-      if (frame.next_edge < edges.size()) {
-        Node& v = nodes_[frame.state];
-        const std::uint32_t w = edges[frame.next_edge++].to.value();
-        if (nodes_[w].index == kNone) {
-          discover(w);  // invalidates `frame`
-        } else if (nodes_[w].component == kNone) {
-          v.low = std::min(v.low, nodes_[w].index);
-        }
-      } else {
-        const std::uint32_t v = frame.state;
-        calls_.pop_back();
-        if (nodes_[v].low == nodes_[v].index) emit_component(v);
-        if (!calls_.empty()) {
-          Node& parent = nodes_[calls_.back().state];
-          parent.low = std::min(parent.low, nodes_[v].low);
-        }
-      }
-    }
-  }
-
-  /// The numbering; states never reached from a root keep kNone.
-  Sccs take() const {
-    Sccs sccs{std::vector<std::uint32_t>(nodes_.size()), count_};
-    for (std::size_t s = 0; s < nodes_.size(); ++s) sccs.component[s] = nodes_[s].component;
-    return sccs;
-  }
-
- private:
-  struct Node {
-    std::uint32_t index = kNone;
-    std::uint32_t low = 0;
-    std::uint32_t component = kNone;
-  };
-  struct Frame {
-    std::uint32_t state;
-    std::uint32_t next_edge;
-  };
-
-  void discover(std::uint32_t v) {
-    nodes_[v].index = nodes_[v].low = next_index_++;
-    stack_.push_back(v);
-    calls_.push_back(Frame{v, 0});
-  }
-
-  void emit_component(std::uint32_t root) {
-    std::uint32_t w = kNone;
-    do {
-      w = stack_.back();
-      stack_.pop_back();
-      nodes_[w].component = count_;
-    } while (w != root);
-    ++count_;
-  }
-
-  const Buchi& a_;
-  std::vector<Node> nodes_;
-  std::vector<std::uint32_t> stack_;
-  std::vector<Frame> calls_;
-  std::uint32_t next_index_ = 0;
-  std::uint32_t count_ = 0;
-};
-
-/// Components with an edge inside them (a self-loop counts): only those carry infinite runs.
-std::vector<bool> nontrivial_components(const Buchi& a, const Sccs& sccs) {
-  std::vector<bool> nontrivial(sccs.count, false);
+/// The automaton's state graph in CSR form, edges in `out` order (guards dropped), so that
+/// the shared Tarjan of graph.cpp explores it in the order the tests document.
+CsrGraph state_graph(const Buchi& a) {
+  CsrGraph g;
+  g.offsets.reserve(a.num_states() + 1);
+  g.targets.reserve(a.num_edges());
   for (std::size_t s = 0; s < a.num_states(); ++s) {
-    const std::uint32_t c = sccs.component[s];
-    if (c == kNone) continue;
-    for (const Edge& e : a.out(state_id(s))) {
-      if (sccs.component[e.to.index()] == c) nontrivial[c] = true;
-    }
+    for (const Edge& e : a.out(state_id(s))) g.targets.push_back(e.to.value());
+    g.offsets.push_back(static_cast<std::uint32_t>(g.targets.size()));
   }
-  return nontrivial;
+  return g;
 }
 
 /// A path of states with the letter read on each of its steps.
@@ -359,21 +278,20 @@ std::vector<std::string> union_of_propositions(const Buchi& a, const Buchi& b) {
 }  // namespace
 
 Sccs strongly_connected_components(const Buchi& a) {
-  Tarjan tarjan(a);
-  for (std::size_t s = 0; s < a.num_states(); ++s) tarjan.run_from(state_id(s));
-  return tarjan.take();
+  return strongly_connected_components(state_graph(a));
 }
 
 std::optional<Lasso> find_accepting_lasso(const Buchi& a) {
   // Paper Sec. IV-D / V: SCCs of the reachable part; a non-trivial SCC with an accepting state
-  // carries an accepting run, and a lasso through its nearest accepting state is the plan.
-  Tarjan tarjan(a);
-  for (StateId s : a.initial_states()) tarjan.run_from(s);
-  const Sccs sccs = tarjan.take();
-  const std::vector<bool> nontrivial = nontrivial_components(a, sccs);
+  // carries an accepting run, and a lasso through its nearest accepting state is the plan. A
+  // component holding one reachable state holds only reachable ones (they reach each other).
+  const CsrGraph g = state_graph(a);
+  std::vector<std::uint32_t> initial;
+  for (StateId s : a.initial_states()) initial.push_back(s.value());
+  const std::vector<bool> reachable = reachable_from(g, initial);
+  const Sccs sccs = strongly_connected_components(g);
   auto is_target = [&](std::size_t s) {
-    const std::uint32_t c = sccs.component[s];
-    return c != kNone && nontrivial[c] && a.is_accepting(state_id(s));
+    return reachable[s] && !sccs.trivial[sccs.component[s]] && a.is_accepting(state_id(s));
   };
   bool any = false;
   for (std::size_t s = 0; s < a.num_states() && !any; ++s) any = is_target(s);

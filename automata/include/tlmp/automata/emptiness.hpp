@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tlmp/automata/buchi.hpp"
+#include "tlmp/automata/graph.hpp"
 #include "tlmp/logic/semantics.hpp"
 
 namespace tlmp::automata {
@@ -21,13 +22,9 @@ struct Lasso {
   std::vector<Valuation> cycle_letters;
 };
 
-/// Strongly connected components by an iterative Tarjan (no recursion, any size): comp[s] for
-/// every state, components numbered in reverse topological order (a component's successors
-/// have smaller numbers), as Tarjan emits them.
-struct Sccs {
-  std::vector<std::uint32_t> component;
-  std::uint32_t count = 0;
-};
+/// Strongly connected components of the automaton's state graph (edges regardless of guards):
+/// the CSR Tarjan of graph.hpp on the edges in `out` order, every state assigned, components
+/// numbered in reverse topological order (a component's successors have smaller numbers).
 Sccs strongly_connected_components(const Buchi& a);
 
 /// Non-empty iff a reachable non-trivial SCC (one with an edge inside) holds an accepting state;

@@ -1,0 +1,88 @@
+#pragma once
+/// \file
+/// Accepting lassos of the product A = D' × B (paper Sec. V, Algorithm 2) and the feedback
+/// policy over it (the paper's Conclusion: one offline controller with feedback at the
+/// specification level).
+///
+/// Objective. A lasso is a prefix from an initial state to a goal g, then a cycle through g
+/// repeated forever. A goal is either an accepting state on a cycle of A (the cycle returns to
+/// g) or a halting state (the cycle is the stutter loop: the robot stops in the triangle).
+/// Its cost is prefix cost + β × cycle cost, where an edge costs D's edge cost (1 per step
+/// with unit costs: the paper's fewest discrete steps) and the stutter loop costs D's
+/// halt_cost. A halting goal always takes its stutter loop (for co-safe specifications the
+/// cycle is the stutter self-loop in the final triangle).
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "tlmp/automata/product.hpp"
+
+namespace tlmp::automata {
+
+struct SearchOptions {
+  /// Weight of the cycle cost (β ≥ 0; P_MAS_TG's and LOMAP's prefix + β × suffix).
+  double beta = 1;
+  /// Limit on the edge relaxations spent computing cycle costs (one search per accepting
+  /// state on a cycle); beyond it the search throws SearchLimit with a clear message.
+  std::size_t max_cycle_work = 2'000'000'000;
+};
+
+class SearchLimit : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An accepting lasso of A: prefix[0] is initial; the run is prefix…, cycle[0], …,
+/// cycle[m-1], cycle[0], … . When `halts`, cycle is the single halting state (its stutter
+/// loop). prefix may be empty only if cycle[0] is initial.
+struct ProductLasso {
+  std::vector<std::uint32_t> prefix;
+  std::vector<std::uint32_t> cycle;
+  bool halts = false;
+  double prefix_cost = 0;
+  double cycle_cost = 0;
+  double cost = 0;  ///< prefix_cost + beta × cycle_cost
+};
+
+/// For every product state, its successor on an optimal lasso from there: following `next`
+/// from any state with finite cost reaches a goal and then goes round accepting cycles (or
+/// halts) forever, so every run it generates is accepting. cost[p] is the optimal lasso cost
+/// from p (the cost-to-go); +infinity marks the states from which acceptance is impossible —
+/// the violation check of Remark 1.
+struct Policy {
+  static constexpr std::uint32_t kNone = Product::kNone;
+  std::vector<std::uint32_t> next;  ///< kNone when impossible; p itself when p halts
+  std::vector<double> cost;
+  /// The cycle cost of goal p if the optimum from p is p's own cycle, else +infinity.
+  std::vector<double> own_cycle_cost;
+
+  bool can_accept(std::uint32_t p) const {
+    return cost[p] < std::numeric_limits<double>::infinity();
+  }
+  bool halts_at(std::uint32_t p) const { return next[p] == p; }
+};
+
+/// The policy: cycle costs of the goals (per accepting state, a shortest cycle back to it
+/// inside its SCC; Dijkstra, or breadth-first search for unit costs), then one multi-source
+/// backward Dijkstra from the goals. Deterministic: ties are broken by the smaller state id.
+Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sccs,
+                       const SearchOptions& options = {});
+
+/// The optimal lasso from the best initial state, or from `from` when given (replanning from
+/// (T(x), s) in Algorithm 3); nothing when no accepting lasso exists. It follows the policy to
+/// the goal and reconstructs the goal's cycle.
+std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d,
+                                       const Policy& policy, const SearchOptions& options = {},
+                                       std::optional<std::uint32_t> from = std::nullopt);
+
+/// Whether `lasso` is a lasso of A as documented above (edges exist, prefix starts at an
+/// initial state or `from`, the cycle is closed and contains an accepting state or is a
+/// halting stutter loop) — an independent check used by the tests.
+bool is_accepting_product_lasso(const Product& a, const ProductLasso& lasso,
+                                std::optional<std::uint32_t> from = std::nullopt);
+
+}  // namespace tlmp::automata

@@ -1,0 +1,637 @@
+#include "tlmp/automata/product_search.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tlmp/automata/graph.hpp"
+
+namespace tlmp::automata {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kNone = Product::kNone;
+constexpr std::uint32_t kStart = Product::kStart;
+
+/// Integral costs up to this bound use Dial's bucket queue: its pop scans at most this many
+/// buckets, so beyond it a binary heap is the better queue.
+constexpr double kMaxBucketEdgeCost = 256;
+/// Integral distances stay exact in a double below 2^53.
+constexpr double kMaxExactInteger = 9007199254740992.0;
+
+[[noreturn]] void bad_input(const std::string& what) {
+  throw std::invalid_argument("product search: " + what);
+}
+
+std::string str(std::size_t i) { return std::to_string(i); }
+
+bool is_start(const Product& a, std::uint32_t p) { return a.system[p] == kStart; }
+
+/// A goal that halts: the robot is never in Start, so a Start state never halts.
+bool is_halting_goal(const Product& a, std::uint32_t p) { return a.halting[p] && !is_start(a, p); }
+
+/// An accepting state with a cycle through it (a non-trivial SCC) that does not halt.
+bool is_cycle_goal(const Product& a, const Sccs& sccs, std::uint32_t p) {
+  return a.accepting[p] && !a.halting[p] && !sccs.trivial[sccs.component[p]];
+}
+
+void check_cost(double c, const char* field, std::size_t i) {
+  if (!(c >= 0) || !std::isfinite(c)) {
+    bad_input(std::string("LetteredSystem::") + field + "[" + str(i) + "] = " + std::to_string(c) +
+              " must be finite and nonnegative");
+  }
+}
+
+/// The shapes the search relies on; a mismatch would otherwise index out of bounds.
+void check_product(const Product& a, const LetteredSystem& d) {
+  const std::size_t n = a.num_states();
+  if (a.graph.num_vertices() != n) {
+    bad_input("Product::graph has " + str(a.graph.num_vertices()) + " vertices but there are " +
+              str(n) + " states");
+  }
+  if (a.graph.offsets.empty() || a.graph.offsets.back() != a.graph.targets.size()) {
+    bad_input("Product::graph offsets do not end at the number of targets");
+  }
+  if (a.accepting.size() != n || a.halting.size() != n) {
+    bad_input("Product::accepting and Product::halting must have one entry per state (" + str(n) +
+              ")");
+  }
+  const std::size_t system_states = d.graph.num_vertices();
+  for (std::size_t p = 0; p < n; ++p) {
+    if (a.system[p] != kStart && a.system[p] >= system_states) {
+      bad_input("product state " + str(p) + " has system state " + str(a.system[p]) +
+                " but the LetteredSystem has " + str(system_states));
+    }
+  }
+  for (std::size_t e = 0; e < a.graph.targets.size(); ++e) {
+    const std::uint32_t t = a.graph.targets[e];
+    if (t >= n) bad_input("product edge " + str(e) + " targets state " + str(t) + " of " + str(n));
+    if (a.system[t] == kStart) {
+      bad_input("product edge " + str(e) + " enters the Start state " + str(t) +
+                " (nothing may enter Start)");
+    }
+  }
+  for (std::uint32_t p : a.initial) {
+    if (p >= n) bad_input("initial product state " + str(p) + " of " + str(n));
+  }
+  if (!d.edge_cost.empty() && d.edge_cost.size() != d.graph.num_edges()) {
+    bad_input("LetteredSystem::edge_cost has " + str(d.edge_cost.size()) + " entries for " +
+              str(d.graph.num_edges()) + " edges");
+  }
+  if (!d.halt_cost.empty() && d.halt_cost.size() != system_states) {
+    bad_input("LetteredSystem::halt_cost has " + str(d.halt_cost.size()) + " entries for " +
+              str(system_states) + " states");
+  }
+  if (!d.initial_cost.empty() && d.initial_cost.size() != d.initial.size()) {
+    bad_input("LetteredSystem::initial_cost has " + str(d.initial_cost.size()) + " entries for " +
+              str(d.initial.size()) + " initial states");
+  }
+  for (std::size_t i = 0; i < d.edge_cost.size(); ++i) check_cost(d.edge_cost[i], "edge_cost", i);
+  for (std::size_t i = 0; i < d.halt_cost.size(); ++i) check_cost(d.halt_cost[i], "halt_cost", i);
+  for (std::size_t i = 0; i < d.initial_cost.size(); ++i) {
+    check_cost(d.initial_cost[i], "initial_cost", i);
+  }
+}
+
+void check_sccs(const Product& a, const Sccs& sccs) {
+  if (sccs.component.size() != a.num_states() || sccs.trivial.size() != sccs.count) {
+    bad_input("the Sccs do not belong to this product (" + str(sccs.component.size()) +
+              " components for " + str(a.num_states()) + " states)");
+  }
+  for (std::uint32_t c : sccs.component) {
+    if (c >= sccs.count) bad_input("Sccs::component " + str(c) + " of " + str(sccs.count));
+  }
+}
+
+void check_options(const SearchOptions& options) {
+  if (!(options.beta >= 0) || !std::isfinite(options.beta)) {
+    bad_input("SearchOptions::beta = " + std::to_string(options.beta) +
+              " must be finite and nonnegative");
+  }
+}
+
+/// The prices of A's edges (header: D's edge costs, the Start edges' initial costs, the stutter
+/// loop's halt cost), looked up in D: a product edge p → p' moves D from system[p] to
+/// system[p'].
+class EdgeCosts {
+ public:
+  EdgeCosts(const Product& a, const LetteredSystem& d) : a_(a), d_(d) {
+    if (!d.initial_cost.empty()) {
+      initial_cost_of_.assign(d.graph.num_vertices(), kInfinity);
+      for (std::size_t i = 0; i < d.initial.size(); ++i) {
+        const std::uint32_t q0 = d.initial[i];
+        if (q0 >= initial_cost_of_.size()) bad_input("LetteredSystem::initial " + str(q0));
+        initial_cost_of_[q0] = std::min(initial_cost_of_[q0], d.initial_cost[i]);
+      }
+    }
+    for (double c : d.edge_cost) {
+      integral_ = integral_ && std::floor(c) == c && c <= kMaxBucketEdgeCost;
+      max_edge_cost_ = std::max(max_edge_cost_, c);
+    }
+  }
+
+  bool unit() const { return d_.edge_cost.empty(); }
+  /// Every edge between D states costs an integer of at most kMaxBucketEdgeCost.
+  bool integral() const { return integral_; }
+  double max_edge_cost() const { return max_edge_cost_; }
+
+  /// The cost of product edge p → p' (either kind).
+  double edge(std::uint32_t p, std::uint32_t p2) const {
+    return is_start(a_, p) ? start_edge(p2) : system_edge(p, p2);
+  }
+
+  /// p → p' with p not a Start state: the D edge system[p] → system[p'] (the cheapest one if D
+  /// has parallel edges).
+  double system_edge(std::uint32_t p, std::uint32_t p2) const {
+    if (unit()) return 1;
+    const std::uint32_t q = a_.system[p];
+    const std::uint32_t q2 = a_.system[p2];
+    double best = kInfinity;
+    for (std::uint32_t e = d_.graph.first_edge(q); e < d_.graph.end_edge(q); ++e) {
+      if (d_.graph.targets[e] == q2) best = std::min(best, d_.edge_cost[e]);
+    }
+    if (best == kInfinity) {
+      bad_input("product edge " + str(p) + " -> " + str(p2) + " has no system edge " + str(q) +
+                " -> " + str(q2));
+    }
+    return best;
+  }
+
+  /// (Start, s) → p': D' enters its initial state system[p'].
+  double start_edge(std::uint32_t p2) const {
+    if (initial_cost_of_.empty()) return 0;
+    const double c = initial_cost_of_[a_.system[p2]];
+    if (c == kInfinity) {
+      bad_input("product edge from Start to " + str(p2) + ": system state " + str(a_.system[p2]) +
+                " is not initial");
+    }
+    return c;
+  }
+
+  double halt(std::uint32_t p) const {
+    return d_.halt_cost.empty() ? 0 : d_.halt_cost[a_.system[p]];
+  }
+
+ private:
+  const Product& a_;
+  const LetteredSystem& d_;
+  /// Start → q costs per D state (empty: 0), so that a Start edge costs O(1).
+  std::vector<double> initial_cost_of_;
+  bool integral_ = true;
+  double max_edge_cost_ = 1;
+};
+
+// ---- shortest cycles through one goal ----
+
+/// The shortest cycle through a goal g inside g's SCC (any cycle through g stays in it):
+/// breadth-first with unit costs, else Dijkstra, both stopping as soon as no shorter cycle is
+/// possible. The dense scratch arrays are allocated once and reset only where a search wrote,
+/// so a search costs what it explores, not |A|.
+///
+/// Without `sccs` the search is not pruned to g's SCC and finds the same cycle: the states it
+/// explores in addition are downstream of the SCC, have no edge into it, so they are never the
+/// parent of a state of the SCC, and the order in which the SCC's states are settled is the same
+/// (the BFS queue order restricted to them, or the heap's total order on (distance, id)).
+class CycleSearch {
+ public:
+  CycleSearch(const Product& a, const Sccs* sccs, const EdgeCosts& costs, std::size_t max_work)
+      : a_(a), sccs_(sccs), costs_(costs), max_work_(max_work) {}
+
+  /// The cost of the shortest cycle through g (g must be on a cycle).
+  double run(std::uint32_t g) {
+    reset();
+    if (dist_.empty()) {
+      dist_.assign(a_.num_states(), kInfinity);
+      parent_.assign(a_.num_states(), kNone);
+    }
+    goal_ = g;
+    closing_ = kNone;
+    visit(g, 0, kNone);
+    const double cost = costs_.unit() ? breadth_first() : dijkstra();
+    if (closing_ == kNone) {
+      throw std::logic_error("product search: no cycle through accepting state " + str(g) +
+                             " although its SCC is non-trivial (Sccs do not match the graph?)");
+    }
+    return cost;
+  }
+
+  /// After run(g): the state after g on the cycle (g itself for a self-loop).
+  std::uint32_t first_step() const {
+    std::uint32_t v = closing_;
+    while (v != goal_ && parent_[v] != goal_) v = parent_[v];
+    return v;
+  }
+
+  /// After run(g): the cycle's states from g.
+  std::vector<std::uint32_t> states() const {
+    std::vector<std::uint32_t> cycle;
+    for (std::uint32_t v = closing_; v != goal_; v = parent_[v]) cycle.push_back(v);
+    cycle.push_back(goal_);
+    std::reverse(cycle.begin(), cycle.end());
+    return cycle;
+  }
+
+ private:
+  void reset() {
+    for (std::uint32_t v : touched_) {
+      dist_[v] = kInfinity;
+      parent_[v] = kNone;
+    }
+    touched_.clear();
+  }
+
+  void visit(std::uint32_t v, double d, std::uint32_t parent) {
+    if (dist_[v] == kInfinity) touched_.push_back(v);
+    dist_[v] = d;
+    parent_[v] = parent;
+  }
+
+  /// One edge looked at, counted against max_cycle_work.
+  void count_work() {
+    if (++work_ > max_work_) {
+      throw SearchLimit(
+          "product search: the cycle searches exceeded SearchOptions::max_cycle_work = " +
+          str(max_work_) + " edge relaxations (at accepting state " + str(goal_) +
+          "); raise the limit or simplify the specification");
+    }
+  }
+
+  bool in_scc(std::uint32_t v) const {
+    return sccs_ == nullptr || sccs_->component[v] == sccs_->component[goal_];
+  }
+
+  /// Unit costs: the first edge back to g found breadth-first closes a shortest cycle.
+  double breadth_first() {
+    queue_.clear();
+    queue_.push_back(goal_);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const std::uint32_t u = queue_[head];
+      for (std::uint32_t v : a_.graph.successors(u)) {
+        count_work();
+        if (v == goal_) {
+          closing_ = u;
+          return dist_[u] + 1;
+        }
+        if (dist_[v] == kInfinity && in_scc(v)) {
+          visit(v, dist_[u] + 1, u);
+          queue_.push_back(v);
+        }
+      }
+    }
+    return kInfinity;
+  }
+
+  double dijkstra() {
+    heap_.clear();
+    push(0, goal_);
+    double best = kInfinity;
+    while (!heap_.empty()) {
+      const auto [d, u] = pop();
+      if (d >= best) break;  // nonnegative costs: nothing later closes a cheaper cycle
+      if (d > dist_[u]) continue;
+      for (std::uint32_t e = a_.graph.first_edge(u); e < a_.graph.end_edge(u); ++e) {
+        const std::uint32_t v = a_.graph.targets[e];
+        count_work();
+        if (!in_scc(v)) continue;
+        const double nd = d + costs_.system_edge(u, v);
+        if (v == goal_) {
+          if (nd < best) {
+            best = nd;
+            closing_ = u;
+          }
+        } else if (nd < dist_[v]) {
+          visit(v, nd, u);
+          push(nd, v);
+        }
+      }
+    }
+    return best;
+  }
+
+  /// A min-heap on (distance, id) kept across searches, so that a search allocates nothing.
+  void push(double d, std::uint32_t v) {
+    heap_.emplace_back(d, v);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  }
+  std::pair<double, std::uint32_t> pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto top = heap_.back();
+    heap_.pop_back();
+    return top;
+  }
+
+  const Product& a_;
+  const Sccs* sccs_;
+  const EdgeCosts& costs_;
+  std::size_t max_work_;
+  std::size_t work_ = 0;
+  std::uint32_t goal_ = kNone;
+  std::uint32_t closing_ = kNone;  ///< the last state of the cycle (its edge returns to g)
+  std::vector<double> dist_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> touched_;
+  std::vector<std::uint32_t> queue_;
+  std::vector<std::pair<double, std::uint32_t>> heap_;
+};
+
+// ---- the backward pass ----
+
+/// Dial's bucket queue for integral costs: keys in [floor, floor + C] sit in a ring of FIFO
+/// buckets (a power of two above C, so that a key's bucket is a mask, not a division), and
+/// push and pop are O(1) (pop scans at most C + 1 buckets). For unit costs it is a
+/// breadth-first queue.
+class BucketQueue {
+ public:
+  explicit BucketQueue(double max_edge_cost)
+      : buckets_(std::bit_ceil(static_cast<std::size_t>(max_edge_cost) + 1)),
+        mask_(buckets_.size() - 1) {}
+
+  bool empty() const { return count_ == 0; }
+
+  void push(double key, std::uint32_t v) {
+    const auto k = static_cast<std::uint64_t>(key);
+    buckets_[k & mask_].items.push_back(v);
+    // min_key() may have scanned past the key just settled outside the queue, and a zero-cost
+    // edge from there pushes that key again.
+    floor_ = std::min(floor_, k);
+    ++count_;
+  }
+
+  /// The least key queued (the queue is not empty). Invariant: floor ≤ every key queued, and
+  /// every key queued is at most the key last settled plus C.
+  double min_key() {
+    while (current().head == current().items.size()) ++floor_;
+    return static_cast<double>(floor_);
+  }
+
+  std::pair<double, std::uint32_t> pop() {
+    const double key = min_key();
+    Bucket& b = current();
+    const std::uint32_t v = b.items[b.head++];
+    if (b.head == b.items.size()) {
+      b.items.clear();
+      b.head = 0;
+    }
+    --count_;
+    return {key, v};
+  }
+
+  /// A key settled outside the queue (a goal's own value, never above min_key()).
+  void advance(double key) { floor_ = std::max(floor_, static_cast<std::uint64_t>(key)); }
+
+ private:
+  /// Every key queued in a bucket is the same: the ring spans more than [floor, floor + C].
+  struct Bucket {
+    std::vector<std::uint32_t> items;
+    std::size_t head = 0;
+  };
+  Bucket& current() { return buckets_[floor_ & mask_]; }
+
+  std::vector<Bucket> buckets_;
+  std::uint64_t mask_;
+  std::uint64_t floor_ = 0;
+  std::size_t count_ = 0;
+};
+
+/// A binary heap on (key, state) for real costs.
+class HeapQueue {
+ public:
+  bool empty() const { return heap_.empty(); }
+  void push(double key, std::uint32_t v) { heap_.emplace(key, v); }
+  double min_key() const { return heap_.top().first; }
+  std::pair<double, std::uint32_t> pop() {
+    const auto top = heap_.top();
+    heap_.pop();
+    return top;
+  }
+  void advance(double) {}
+
+ private:
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap_;
+};
+
+/// Multi-source backward Dijkstra from the goals, on entry cost[g] = V(g), next[g] = g's own
+/// step and own_cycle_cost[g] finite for the goals (`goals` sorted by (V, id)). A goal keeps
+/// its own value unless a path through another goal is strictly cheaper; among equally cheap
+/// successors the smaller id wins. Start states are left to finish_start_states.
+template <class Queue>
+void backward_pass(const Product& a, const EdgeCosts& costs,
+                   const std::vector<std::uint32_t>& goals, Queue queue, Policy& policy) {
+  const std::size_t n = a.num_states();
+  const CsrGraph predecessors = reversed(a.graph);
+  // Per-state flags as bits, which stay in cache where the per-state doubles do not. Start
+  // states count as settled from the outset, so that one bit test per edge skips them too.
+  std::vector<bool> settled(n, false);
+  std::vector<bool> own(n, false);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    settled[p] = is_start(a, p);
+    own[p] = policy.own_cycle_cost[p] != kInfinity;
+  }
+  std::size_t next_goal = 0;
+  while (next_goal < goals.size() || !queue.empty()) {
+    std::uint32_t u;
+    if (next_goal < goals.size() &&
+        (queue.empty() || policy.cost[goals[next_goal]] <= queue.min_key())) {
+      u = goals[next_goal++];
+      // A goal whose own value was beaten was queued with its better cost.
+      if (settled[u] || !own[u]) continue;
+      queue.advance(policy.cost[u]);
+    } else {
+      const auto [key, v] = queue.pop();
+      if (settled[v] || key != policy.cost[v]) continue;
+      u = v;
+    }
+    settled[u] = true;
+    const double du = policy.cost[u];
+    for (std::uint32_t v : predecessors.successors(u)) {
+      if (settled[v]) continue;
+      const double nd = du + costs.system_edge(v, u);
+      if (nd < policy.cost[v]) {
+        policy.cost[v] = nd;
+        policy.next[v] = u;
+        own[v] = false;
+        queue.push(nd, v);
+      } else if (nd == policy.cost[v] && !own[v] && u < policy.next[v]) {
+        policy.next[v] = u;
+      }
+    }
+  }
+  for (std::uint32_t g : goals) {
+    if (!own[g]) policy.own_cycle_cost[g] = kInfinity;
+  }
+}
+
+/// Start states have no predecessors: each takes its best successor after the pass.
+void finish_start_states(const Product& a, const EdgeCosts& costs, Policy& policy) {
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+    if (!is_start(a, p)) continue;
+    policy.own_cycle_cost[p] = kInfinity;
+    for (std::uint32_t p2 : a.graph.successors(p)) {
+      if (policy.cost[p2] == kInfinity) continue;
+      const double c = costs.start_edge(p2) + policy.cost[p2];
+      if (c < policy.cost[p] || (c == policy.cost[p] && p2 < policy.next[p])) {
+        policy.cost[p] = c;
+        policy.next[p] = p2;
+      }
+    }
+  }
+}
+
+/// The goals in the order the pass consumes them: by value, then by id.
+std::vector<std::uint32_t> goals_by_value(const Product& a, const Policy& policy) {
+  std::vector<std::uint32_t> goals;
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+    if (policy.own_cycle_cost[p] != kInfinity) goals.push_back(p);
+  }
+  const auto by_value = [&](std::uint32_t x, std::uint32_t y) {
+    return policy.cost[x] < policy.cost[y];
+  };
+  // Coverage tasks have millions of halting goals of one value: then they are already sorted.
+  if (!std::is_sorted(goals.begin(), goals.end(), by_value)) {
+    std::stable_sort(goals.begin(), goals.end(), by_value);
+  }
+  return goals;
+}
+
+/// Dial's queue is exact when every key is an integer the ring can span.
+bool bucket_queue_fits(const Product& a, const EdgeCosts& costs,
+                       const std::vector<std::uint32_t>& goals, const Policy& policy) {
+  if (!costs.integral()) return false;
+  double max_value = 0;
+  for (std::uint32_t g : goals) {
+    const double v = policy.cost[g];
+    if (std::floor(v) != v) return false;
+    max_value = std::max(max_value, v);
+  }
+  return max_value + costs.max_edge_cost() * static_cast<double>(a.num_states()) < kMaxExactInteger;
+}
+
+}  // namespace
+
+Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sccs,
+                       const SearchOptions& options) {
+  check_options(options);
+  check_product(a, d);
+  check_sccs(a, sccs);
+  const EdgeCosts costs(a, d);
+  const std::size_t n = a.num_states();
+  Policy policy;
+  policy.next.assign(n, kNone);
+  policy.cost.assign(n, kInfinity);
+  policy.own_cycle_cost.assign(n, kInfinity);
+
+  // The goals' own values V(g) = β × (halt cost, or shortest cycle cost).
+  CycleSearch cycles(a, &sccs, costs, options.max_cycle_work);
+  for (std::uint32_t p = 0; p < n; ++p) {
+    if (is_halting_goal(a, p)) {
+      policy.own_cycle_cost[p] = costs.halt(p);
+      policy.next[p] = p;
+    } else if (is_cycle_goal(a, sccs, p) && !is_start(a, p)) {
+      policy.own_cycle_cost[p] = cycles.run(p);
+      policy.next[p] = cycles.first_step();
+    } else {
+      continue;
+    }
+    policy.cost[p] = options.beta * policy.own_cycle_cost[p];
+  }
+
+  const std::vector<std::uint32_t> goals = goals_by_value(a, policy);
+  if (bucket_queue_fits(a, costs, goals, policy)) {
+    backward_pass(a, costs, goals, BucketQueue(costs.max_edge_cost()), policy);
+  } else {
+    backward_pass(a, costs, goals, HeapQueue(), policy);
+  }
+  finish_start_states(a, costs, policy);
+  return policy;
+}
+
+std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d,
+                                       const Policy& policy, const SearchOptions& options,
+                                       std::optional<std::uint32_t> from) {
+  check_options(options);
+  check_product(a, d);
+  const std::size_t n = a.num_states();
+  if (policy.next.size() != n || policy.cost.size() != n || policy.own_cycle_cost.size() != n) {
+    bad_input("the Policy does not belong to this product (" + str(policy.next.size()) +
+              " entries for " + str(n) + " states)");
+  }
+  std::uint32_t start = kNone;
+  if (from) {
+    if (*from >= n) bad_input("best_lasso from state " + str(*from) + " of " + str(n));
+    start = *from;
+  } else {
+    for (std::uint32_t p : a.initial) {
+      if (start == kNone || policy.cost[p] < policy.cost[start] ||
+          (policy.cost[p] == policy.cost[start] && p < start)) {
+        start = p;
+      }
+    }
+  }
+  if (start == kNone || !policy.can_accept(start)) return std::nullopt;
+
+  const EdgeCosts costs(a, d);
+  ProductLasso lasso;
+  std::uint32_t p = start;
+  while (policy.own_cycle_cost[p] == kInfinity) {
+    const std::uint32_t next = policy.next[p];
+    if (next == kNone || next >= n || lasso.prefix.size() >= n) {
+      throw std::logic_error("best_lasso: the policy from state " + str(start) +
+                             " does not lead to a goal");
+    }
+    lasso.prefix.push_back(p);
+    lasso.prefix_cost += costs.edge(p, next);
+    p = next;
+  }
+  if (is_halting_goal(a, p)) {
+    lasso.cycle = {p};
+    lasso.halts = true;
+    lasso.cycle_cost = costs.halt(p);
+  } else {
+    // Without the SCCs the search also explores states downstream of p's SCC, which never
+    // lead back to p: the cycle found is the one feedback_policy found (see CycleSearch).
+    CycleSearch search(a, nullptr, costs, options.max_cycle_work);
+    lasso.cycle_cost = search.run(p);
+    lasso.cycle = search.states();
+  }
+  lasso.cost = lasso.prefix_cost + options.beta * lasso.cycle_cost;
+  return lasso;
+}
+
+bool is_accepting_product_lasso(const Product& a, const ProductLasso& lasso,
+                                std::optional<std::uint32_t> from) {
+  const std::size_t n = a.num_states();
+  if (lasso.cycle.empty()) return false;
+  const auto valid = [&](std::uint32_t p) { return p < n; };
+  if (!std::ranges::all_of(lasso.prefix, valid) || !std::ranges::all_of(lasso.cycle, valid)) {
+    return false;
+  }
+  const auto edge = [&](std::uint32_t p, std::uint32_t p2) {
+    return std::ranges::find(a.graph.successors(p), p2) != a.graph.successors(p).end();
+  };
+  const std::uint32_t start = lasso.prefix.empty() ? lasso.cycle.front() : lasso.prefix.front();
+  if (from ? start != *from : std::ranges::find(a.initial, start) == a.initial.end()) return false;
+  for (std::size_t i = 0; i + 1 < lasso.prefix.size(); ++i) {
+    if (!edge(lasso.prefix[i], lasso.prefix[i + 1])) return false;
+  }
+  if (!lasso.prefix.empty() && !edge(lasso.prefix.back(), lasso.cycle.front())) return false;
+  if (lasso.halts) {
+    return lasso.cycle.size() == 1 && is_halting_goal(a, lasso.cycle.front());
+  }
+  for (std::size_t i = 0; i < lasso.cycle.size(); ++i) {
+    if (!edge(lasso.cycle[i], lasso.cycle[(i + 1) % lasso.cycle.size()])) return false;
+  }
+  return std::ranges::any_of(lasso.cycle, [&](std::uint32_t p) { return a.accepting[p]; });
+}
+
+}  // namespace tlmp::automata
