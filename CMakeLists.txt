@@ -30,12 +30,15 @@ if(TLMP_SANITIZE)
   target_link_options(tlmp_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Module DAG (../DESIGN.md): core <- logic <- {automata, abstraction} <- hybrid <- verify <- cli.
+# Module DAG (../DESIGN.md): core <- logic <- {automata, abstraction} <- planning <- hybrid <- verify
+# <- cli (planning holds the product search of Sec. V between the two siblings and hybrid).
 # A module folder is added once it has code.
 add_subdirectory(core)
 add_subdirectory(logic)
 add_subdirectory(automata)
 add_subdirectory(abstraction)
+add_subdirectory(planning)
+add_subdirectory(hybrid)
 add_subdirectory(cli)
 
 if(TLMP_BUILD_TESTS)
@@ -47,6 +50,9 @@ if(TLMP_BUILD_BENCHMARKS)
 endif()
 if(TARGET tlmp::abstraction)
   add_subdirectory(experiments/make_world)
+endif()
+if(TARGET tlmp::hybrid)
+  add_subdirectory(experiments/example1)
 endif()
 if(TLMP_BUILD_FUZZERS)
   # clang before 16 rejects libstdc++ 12's std::ranges::subrange (llvm/llvm-project#44178),

@@ -9,6 +9,8 @@
 #include "automata_commands.hpp"
 #include "common.hpp"
 #include "ltl_commands.hpp"
+#include "plan_command.hpp"
+#include "simulate_command.hpp"
 #include "triangulate_command.hpp"
 #include "tlmp/logic/parse.hpp"
 
@@ -29,6 +31,8 @@ int main(int argc, char** argv) {
   tlmp::cli::register_ltl_commands(app, status);
   tlmp::cli::register_automata_commands(app, status);
   tlmp::cli::register_triangulate_command(app, status);
+  tlmp::cli::register_plan_command(app, status);
+  tlmp::cli::register_simulate_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

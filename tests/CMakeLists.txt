@@ -24,6 +24,12 @@ tlmp_add_module_tests(automata)
 if(TARGET tlmp::abstraction)
   tlmp_add_module_tests(abstraction)
 endif()
+if(TARGET tlmp::planning)
+  tlmp_add_module_tests(planning)
+endif()
+if(TARGET tlmp::hybrid)
+  tlmp_add_module_tests(hybrid)
+endif()
 
 # The command-line contract, run against the real binary.
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -43,4 +49,26 @@ if(TARGET tlmp::abstraction)
                              TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
   add_dependencies(test_cli_triangulate tlmp)
   catch_discover_tests(test_cli_triangulate TEST_PREFIX "cli/triangulate: ")
+endif()
+
+# `tlmp plan` against the real binary (the planning module's command).
+if(TARGET tlmp::planning)
+  add_executable(test_cli_plan cli/plan.cpp)
+  target_link_libraries(test_cli_plan PRIVATE Catch2::Catch2WithMain nlohmann_json::nlohmann_json tlmp::options)
+  target_include_directories(test_cli_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_cli_plan PRIVATE TLMP_BINARY="$<TARGET_FILE:tlmp>"
+                             TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
+  add_dependencies(test_cli_plan tlmp)
+  catch_discover_tests(test_cli_plan TEST_PREFIX "cli/plan: ")
+endif()
+
+# `tlmp simulate` against the real binary (the hybrid module's command).
+if(TARGET tlmp::hybrid)
+  add_executable(test_cli_simulate cli/simulate.cpp)
+  target_link_libraries(test_cli_simulate PRIVATE Catch2::Catch2WithMain nlohmann_json::nlohmann_json tlmp::options)
+  target_include_directories(test_cli_simulate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_cli_simulate PRIVATE TLMP_BINARY="$<TARGET_FILE:tlmp>"
+                             TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
+  add_dependencies(test_cli_simulate tlmp)
+  catch_discover_tests(test_cli_simulate TEST_PREFIX "cli/simulate: ")
 endif()

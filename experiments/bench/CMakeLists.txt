@@ -11,6 +11,14 @@ if(TARGET tlmp::abstraction)
   target_link_libraries(bench_triangulate PRIVATE tlmp::abstraction tlmp::options)
 endif()
 
+# Planning on the product D' x B (issue 5): grids and random worlds of 10^2 … 10^6 triangles,
+# four tasks, hops and length costs; a driver printing Markdown tables, one child process per
+# case so that each peak memory figure is its own (docs/bench_plan.md).
+if(TARGET tlmp::planning)
+  add_executable(bench_plan bench_plan.cpp)
+  target_link_libraries(bench_plan PRIVATE tlmp::planning tlmp::options)
+endif()
+
 # Translator sizes and times per benchmark family, tlmp and `spin -f` side by side, with the
 # LTL2BA and Spot reference sizes (a driver printing Markdown tables).
 add_executable(bench_translate translate_table.cpp)

@@ -1,0 +1,360 @@
+// `tlmp simulate`: the closed-loop hybrid controller (Algorithm 3 with Remark 1) on a world
+// file — triangulate, translate, plan (Algorithms 1–2), then simulate the robot under the
+// supervisor, against the adversary of Definition 1 — with a summary or JSON, the trajectory
+// file TRAJ.json and a Fig.-1-like SVG.
+#include "simulate_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common.hpp"
+#include "tlmp/abstraction/svg.hpp"
+#include "tlmp/abstraction/triangulation.hpp"
+#include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/automata/translate.hpp"
+#include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/logic/print.hpp"
+#include "tlmp/logic/semantics.hpp"
+#include "tlmp/planning/plan.hpp"
+
+namespace tlmp::cli {
+
+namespace {
+
+using nlohmann::json;
+namespace ab = tlmp::abstraction;
+namespace au = tlmp::automata;
+namespace hy = tlmp::hybrid;
+namespace pl = tlmp::planning;
+
+/// The most teleports --teleports accepts (Definition 1 allows any finite number; beyond this
+/// the run would be about the adversary, not the robot).
+constexpr long long kMaxTeleports = 1'000'000;
+
+struct SimulateArgs {
+  std::string world;
+  std::string formula;
+  std::string from;
+  std::string teleports = "0";
+  std::uint64_t seed = 0;
+  std::optional<double> sample_dt;
+  std::string laps = "1";
+  std::string cost = "hops";
+  std::string max_replans;
+  std::string svg;
+  std::string out;
+  bool json = false;
+};
+
+std::string point_text(const ab::Point& x) {
+  std::ostringstream out;
+  out << '(' << x.x() << ", " << x.y() << ')';
+  return out.str();
+}
+
+/// One coordinate of --from: a finite number and nothing else.
+double coordinate(const std::string& text, const std::string& whole) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || !std::isfinite(v)) {
+    throw UsageError("--from '" + whole + "': expected X,Y (two finite numbers separated by a comma)");
+  }
+  return v;
+}
+
+ab::Point parse_point(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
+    throw UsageError("--from '" + text + "': expected X,Y (two finite numbers separated by a comma)");
+  }
+  return {coordinate(text.substr(0, comma), text), coordinate(text.substr(comma + 1), text)};
+}
+
+/// A whole number in [min, max] given to `option`.
+std::size_t count(const std::string& option, const std::string& text, long long min, long long max) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(begin, &end, 10);
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || v < min || v > max) {
+    throw UsageError(option + " '" + text + "': expected a whole number from " + std::to_string(min) +
+                     " to " + std::to_string(max));
+  }
+  return static_cast<std::size_t>(v);
+}
+
+pl::CostModel cost_model(const std::string& name) {
+  if (name == "hops") return pl::CostModel::Hops;
+  if (name == "length") return pl::CostModel::Length;
+  throw UsageError("--cost '" + name + "': unknown cost model (use hops or length)");
+}
+
+void write_text(const std::string& file, const std::string& what, const std::string& text) {
+  std::ofstream out(file);
+  if (out) out << text;
+  if (!out) throw UsageError(file + ": cannot write the " + what);
+}
+
+struct Task {
+  ab::Workspace world;
+  std::optional<ab::Triangulation> t;
+  logic::Formula phi;
+  std::optional<au::Buchi> b;
+  ab::Point start = ab::Point::Zero();
+};
+
+/// The world, its triangulation (the world's mesh options), φ's automaton and the start point,
+/// with every bad input as a UsageError.
+Task load_task(const SimulateArgs& args) {
+  Task task{{}, std::nullopt, read_formulas(args.formula, "").front().formula, std::nullopt};
+  try {
+    task.world = ab::load_world(args.world);
+  } catch (const ab::WorldError& e) {
+    throw UsageError(e.what());
+  }
+  std::optional<ab::Point> start;
+  if (!args.from.empty()) start = parse_point(args.from);
+  else start = task.world.initial;
+  if (!start) throw UsageError(args.world + ": the world has no initial point: give --from X,Y");
+  task.start = *start;
+  try {
+    task.t.emplace(ab::triangulate(task.world, task.world.mesh));
+  } catch (const ab::TriangulationError& e) {
+    throw UsageError(args.world + ": " + e.what());
+  }
+  if (!task.t->locate(task.start).triangle) {
+    throw UsageError("--from " + point_text(task.start) + ": the point is not in the free space of " +
+                     args.world);
+  }
+  try {
+    task.b.emplace(au::translate(task.phi, pl::translate_options_for(*task.t, task.phi)));
+  } catch (const au::TranslationLimit& e) {
+    throw UsageError(e.what());
+  }
+  for (const logic::Formula& ap : task.phi.aps()) {
+    const auto& regions = task.t->region_names();
+    if (std::find(regions.begin(), regions.end(), ap.ap_name()) == regions.end()) {
+      std::cerr << "tlmp: warning: " << ap.ap_name() << " is not a region of " << args.world
+                << ": it is false everywhere\n";
+    }
+  }
+  return task;
+}
+
+struct Settings {
+  hy::ExecutionOptions execution;
+  hy::AdversaryOptions adversary;
+  pl::PlanOptions plan;
+};
+
+Settings settings_of(const SimulateArgs& args) {
+  Settings s;
+  s.plan.cost = cost_model(args.cost);
+  s.adversary.teleports = count("--teleports", args.teleports, 0, kMaxTeleports);
+  s.adversary.seed = args.seed;
+  s.execution.laps = count("--laps", args.laps, 1, 1'000'000);
+  if (!args.max_replans.empty()) {
+    s.execution.max_replans = count("--max-replans", args.max_replans, 0, 1'000'000'000);
+  }
+  if (args.sample_dt) {
+    if (!(*args.sample_dt > 0) || !std::isfinite(*args.sample_dt)) {
+      std::ostringstream message;
+      message << "--sample-dt " << *args.sample_dt << ": the sampling interval must be a finite number > 0";
+      throw UsageError(message.str());
+    }
+    s.execution.mode = hy::SupervisionMode::Sampled;
+    s.execution.sample_dt = *args.sample_dt;
+  }
+  return s;
+}
+
+std::string supervision_text(const SimulateArgs& args) {
+  if (!args.sample_dt) return "event-driven (every crossing)";
+  std::ostringstream out;
+  out << "sampled every " << *args.sample_dt << " s";
+  return out.str();
+}
+
+std::string outcome(const hy::ExecutionResult& r) {
+  if (r.accepted) return "accepted";
+  if (r.violated) return "violated";
+  return "not accepted";
+}
+
+double simulated_time(const hy::ExecutionResult& r) {
+  return r.trajectory.samples.empty() ? 0 : r.trajectory.samples.back().t;
+}
+
+json summary_json(const SimulateArgs& args, const Task& task, const Settings& s, const pl::Plan& plan,
+                  const hy::ExecutionResult* r) {
+  const pl::PlanStats& stats = plan.stats;
+  json j = {{"world", args.world},
+            {"formula", logic::to_string(task.phi)},
+            {"from", {task.start.x(), task.start.y()}},
+            {"mode", args.sample_dt ? "sampled" : "event-driven"},
+            {"sample_dt", args.sample_dt ? json(*args.sample_dt) : json(nullptr)},
+            {"seed", args.seed},
+            {"cost_model", args.cost},
+            {"triangles", stats.triangles},
+            {"buchi_states", stats.buchi_states},
+            {"product_states", stats.product_states},
+            {"full_product_states", stats.full_product_states},
+            {"satisfiable", plan.satisfiable}};
+  if (!r) {
+    j["accepted"] = false;
+    j["violated"] = false;
+    j["diagnosis"] = plan.diagnosis ? json(plan.diagnosis->message) : json(nullptr);
+    return j;
+  }
+  j["accepted"] = r->accepted;
+  j["violated"] = r->violated;
+  j["stop_reason"] = r->stop_reason;
+  j["crossings"] = r->crossings;
+  j["replans"] = r->trajectory.replans.size();
+  j["teleports"] = r->trajectory.teleports.size();
+  j["teleports_requested"] = s.adversary.teleports;
+  j["divergences"] = r->divergences;
+  j["missed_transitions"] = r->missed_transitions;
+  j["laps"] = r->laps_completed;
+  j["laps_requested"] = s.execution.laps;
+  j["halts"] = plan.halts;
+  j["samples"] = r->trajectory.samples.size();
+  j["simulated_time"] = simulated_time(*r);
+  j["seconds"] = r->seconds;
+  j["observed_word"] = logic::to_string(r->observed_word);
+  j["observed_word_satisfies"] = logic::evaluate(task.phi, r->observed_word);
+  j["notes"] = r->notes;
+  j["svg"] = args.svg.empty() ? json(nullptr) : json(args.svg);
+  j["out"] = args.out.empty() ? json(nullptr) : json(args.out);
+  return j;
+}
+
+void print_summary(const SimulateArgs& args, const Task& task, const Settings& s, const pl::Plan& plan,
+                   const hy::ExecutionResult* r) {
+  const pl::PlanStats& stats = plan.stats;
+  std::cout << "world:        " << args.world << '\n'
+            << "formula:      " << logic::to_string(task.phi) << '\n'
+            << "start:        " << point_text(task.start) << '\n'
+            << "triangles:    " << stats.triangles << '\n'
+            << "automaton:    " << stats.buchi_states << " Büchi states\n"
+            << "product:      " << stats.product_states << " reachable states (|Q|·|S| + |S0|: "
+            << stats.full_product_states << ")\n";
+  if (!r) {
+    std::cout << "plan:         none\n"
+              << "diagnosis:    " << (plan.diagnosis ? plan.diagnosis->message : "") << '\n';
+    return;
+  }
+  std::cout << "plan:         " << plan.prefix.size() << " prefix steps, "
+            << (plan.halts ? "halts" : "then a cycle of " + std::to_string(plan.cycle.size()) + " steps")
+            << " (" << args.cost << ")\n"
+            << "supervision:  " << supervision_text(args) << '\n'
+            << "adversary:    " << s.adversary.teleports << " random teleports (seed " << args.seed << ")\n"
+            << "result:       " << outcome(*r) << " (" << r->stop_reason << ")\n"
+            << "crossings:    " << r->crossings << '\n'
+            << "teleports:    " << r->trajectory.teleports.size() << '\n'
+            << "divergences:  " << r->divergences << '\n'
+            << "missed:       " << r->missed_transitions << " transitions\n"
+            << "replans:      " << r->trajectory.replans.size() << '\n';
+  if (!plan.halts) std::cout << "laps:         " << r->laps_completed << " of " << s.execution.laps << '\n';
+  std::ostringstream time;
+  time << std::fixed << std::setprecision(3) << simulated_time(*r) << " s simulated, " << r->seconds
+       << " s wall";
+  std::cout << "time:         " << time.str() << '\n'
+            << "word ⊨ φ:     " << (logic::evaluate(task.phi, r->observed_word) ? "yes" : "no") << '\n';
+  for (const std::string& note : r->notes) std::cout << "note:         " << note << '\n';
+  if (!args.out.empty()) std::cout << "trajectory:   " << args.out << '\n';
+  if (!args.svg.empty()) std::cout << "svg:          " << args.svg << '\n';
+}
+
+int run_simulate(const SimulateArgs& args) {
+  const Settings settings = settings_of(args);
+  const Task task = load_task(args);
+  std::optional<pl::Planner> planner;
+  try {
+    planner.emplace(*task.t, *task.b, task.start, settings.plan);
+  } catch (const au::ProductLimit& e) {
+    throw UsageError(e.what());
+  } catch (const au::SearchLimit& e) {
+    throw UsageError(e.what());
+  }
+  const pl::Plan& plan = planner->plan();
+  if (!plan.satisfiable) {
+    if (args.json) print_json(summary_json(args, task, settings, plan, nullptr));
+    else print_summary(args, task, settings, plan, nullptr);
+    std::cerr << "tlmp: no plan: " << (plan.diagnosis ? plan.diagnosis->message : "unsatisfiable") << '\n';
+    return kNegative;
+  }
+  hy::ExecutionResult result;
+  try {
+    result = hy::run_closed_loop(*task.t, *task.b, *planner, task.start, settings.execution,
+                                 settings.adversary);
+  } catch (const hy::SimulationError& e) {
+    throw UsageError(std::string("simulation failed: ") + e.what());
+  } catch (const hy::ControllerError& e) {
+    throw UsageError(std::string("no controller: ") + e.what());
+  }
+  if (!args.out.empty()) {
+    write_text(args.out, "trajectory file",
+               hy::trajectory_json(result, plan, args.world, logic::to_string(task.phi)));
+  }
+  if (!args.svg.empty()) {
+    write_text(args.svg, "SVG file",
+               ab::draw_svg(task.world, &*task.t, ab::SvgOptions{}, hy::trajectory_overlays(result)));
+  }
+  if (args.json) print_json(summary_json(args, task, settings, plan, &result));
+  else print_summary(args, task, settings, plan, &result);
+  return result.accepted ? kSuccess : kNegative;
+}
+
+}  // namespace
+
+void register_simulate_command(CLI::App& app, int& status) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* command = app.add_subcommand(
+      "simulate",
+      "run the closed-loop hybrid controller (Algorithm 3) on a world: the robot follows the plan "
+      "under a supervisor that replans after divergences, against an adversary that teleports it; "
+      "exit 0 when the task is completed, 1 when violated or not completed");
+  command->add_option("WORLD", args->world, "world file (JSON)")->required();
+  command->add_option("FORMULA", args->formula, "LTL formula over the world's region names")->required();
+  command->add_option("--from", args->from, "start point X,Y (default: the world's initial point)");
+  command->add_option("--teleports", args->teleports,
+                      "K: the adversary teleports the robot K times, at random instants, to random "
+                      "points that keep the formula satisfiable (Definition 1)")
+      ->capture_default_str();
+  command->add_option("--seed", args->seed, "seed of the adversary's random choices")->capture_default_str();
+  command->add_option("--sample-dt", args->sample_dt,
+                      "sampled supervision: the supervisor sees the position only every DT seconds "
+                      "(default: event-driven, every crossing)");
+  command->add_option("--laps", args->laps, "rounds of a recurrence plan's cycle before stopping")
+      ->capture_default_str();
+  command->add_option("--cost", args->cost,
+                      "hops: fewest triangle crossings (the paper's plan); length: Euclidean length")
+      ->capture_default_str();
+  command->add_option("--max-replans", args->max_replans,
+                      "stop (not accepted) after this many replans (default 10000)");
+  command->add_option("--svg", args->svg,
+                      "draw the world, its triangles and the trajectory to FILE, divergences circled");
+  command->add_option("--out", args->out,
+                      "write the trajectory to TRAJ.json: samples [[t,x,y],...], transitions, "
+                      "teleports, replans, the plan, the world and the formula");
+  command->add_flag("--json", args->json,
+                    "print one JSON object: crossings, replans, teleports, divergences, "
+                    "missed_transitions, violated, accepted, laps, seconds, sizes, ...");
+  command->callback([args, &status] { status = run_simulate(*args); });
+}
+
+}  // namespace tlmp::cli

@@ -1,0 +1,278 @@
+// example1: the paper's Example 1 (Fainekos, Kress-Gazit & Pappas 2005, Sec. VII and Fig. 1)
+// end to end on experiments/worlds/example1.json with φ = F area1 & F area2 & F area3 & F area4:
+// translation, triangulation, product, plan (Algorithms 1–2), then the closed-loop hybrid
+// controller (Algorithm 3) with event-driven supervision, with sampled supervision whose
+// interval is long enough to miss transitions (as in Fig. 1), and against the adversary of
+// Definition 1 (K = 3 random teleports) over many seeds. Prints Markdown tables beside the
+// paper's figures and writes the Fig.-1-like picture and the trajectories.
+//
+//   example1 [--world PATH] [--out-dir DIR] [--seeds N] [--sample-dt DT]
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tlmp/abstraction/svg.hpp"
+#include "tlmp/abstraction/triangulation.hpp"
+#include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/automata/translate.hpp"
+#include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/logic/parse.hpp"
+#include "tlmp/logic/print.hpp"
+#include "tlmp/logic/semantics.hpp"
+#include "tlmp/planning/plan.hpp"
+
+namespace {
+
+namespace ab = tlmp::abstraction;
+namespace au = tlmp::automata;
+namespace hy = tlmp::hybrid;
+namespace lo = tlmp::logic;
+namespace pl = tlmp::planning;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::string_view kFormula = "F area1 & F area2 & F area3 & F area4";
+constexpr std::string_view kUsage = R"(usage: example1 [options]
+  --world PATH      the world (default: experiments/worlds/example1.json of the source tree)
+  --out-dir DIR     where example1.svg and the trajectories go (default: ./example1-out)
+  --seeds N         teleport runs (K = 3 random teleports) summarised over seeds 1..N (default 20)
+  --sample-dt DT    the sampled supervisor's interval, long enough to miss transitions (default 1)
+  --help            this text
+)";
+
+// The paper's figures (Sec. VII, Example 1).
+constexpr int kPaperTriangles = 98;
+constexpr int kPaperBuchiStates = 16;
+constexpr int kPaperProductStates = 1569;
+constexpr std::size_t kTeleports = 3;
+
+struct Options {
+  std::string world = TLMP_EXAMPLE1_WORLD;
+  std::string out_dir = "example1-out";
+  std::size_t seeds = 20;
+  double sample_dt = 1.0;
+};
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::cerr << "example1: error: " << message << "\n" << kUsage;
+  std::exit(2);
+}
+
+double number(std::string_view option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    usage_error(std::string(option) + " '" + text + "': expected a number");
+  }
+  return v;
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(std::string(arg) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (arg == "--world") {
+      o.world = value();
+    } else if (arg == "--out-dir") {
+      o.out_dir = value();
+    } else if (arg == "--seeds") {
+      const double n = number(arg, value());
+      if (n < 0 || n != std::floor(n) || n > 100000) usage_error("--seeds: expected an integer in [0, 100000]");
+      o.seeds = static_cast<std::size_t>(n);
+    } else if (arg == "--sample-dt") {
+      o.sample_dt = number(arg, value());
+      if (!(o.sample_dt > 0)) usage_error("--sample-dt: the interval must be > 0");
+    } else {
+      usage_error("unknown argument '" + std::string(arg) + "'");
+    }
+  }
+  return o;
+}
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string fixed(double v, int digits = 2) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+/// The triangles a run entered, start first (transitions are in time order).
+std::size_t triangles_entered(const hy::ExecutionResult& r) { return r.trajectory.transitions.size() + 1; }
+
+struct Setup {
+  ab::Workspace world;
+  std::optional<ab::Triangulation> t;
+  lo::Formula phi;
+  std::optional<au::Buchi> b;
+  std::optional<pl::Planner> planner;
+  ab::Point x0 = ab::Point::Zero();
+  double seconds_triangulate = 0, seconds_translate = 0;
+};
+
+Setup set_up(const Options& o) {
+  Setup s{ab::load_world(o.world), std::nullopt, lo::parse_formula_or_throw(kFormula), std::nullopt,
+          std::nullopt};
+  if (!s.world.initial) throw std::runtime_error(o.world + ": the world has no initial point");
+  s.x0 = *s.world.initial;
+  auto start = Clock::now();
+  s.t.emplace(ab::triangulate(s.world, s.world.mesh));
+  s.seconds_triangulate = seconds_since(start);
+  start = Clock::now();
+  s.b.emplace(au::translate(s.phi, pl::translate_options_for(*s.t, s.phi)));
+  s.seconds_translate = seconds_since(start);
+  s.planner.emplace(*s.t, *s.b, s.x0);
+  return s;
+}
+
+void print_run_line(const std::string& name, const hy::ExecutionResult& r, bool satisfies) {
+  std::cout << "| " << name << " | " << (r.accepted ? "yes" : "no") << " | " << r.crossings << " | "
+            << r.trajectory.teleports.size() << " | " << r.missed_transitions << " | " << r.divergences
+            << " | " << r.trajectory.replans.size() << " | " << (satisfies ? "yes" : "no") << " | "
+            << fixed(r.trajectory.samples.empty() ? 0 : r.trajectory.samples.back().t, 1) << " | "
+            << fixed(1000 * r.seconds, 1) << " |\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  try {
+    const Setup s = set_up(o);
+    const pl::Plan& plan = s.planner->plan();
+    if (!plan.satisfiable) {
+      std::cerr << "example1: no plan: " << (plan.diagnosis ? plan.diagnosis->message : "") << '\n';
+      return 1;
+    }
+    const pl::PlanStats& stats = plan.stats;
+    fs::create_directories(o.out_dir);
+
+    // Event-driven supervision: the nominal closed loop (no divergence, no replan).
+    const hy::ExecutionResult event = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0);
+    // Sampled supervision with a long interval, as in Fig. 1.
+    hy::ExecutionOptions sampled_options;
+    sampled_options.mode = hy::SupervisionMode::Sampled;
+    sampled_options.sample_dt = o.sample_dt;
+    // Much longer intervals can make the sampled loop circle without progress (docs/hybrid.md):
+    // stop such a run early rather than after the default 10000 replans.
+    sampled_options.max_replans = 2000;
+    const hy::ExecutionResult sampled = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, sampled_options);
+    // One adversarial run for the picture.
+    hy::AdversaryOptions adversary;
+    adversary.teleports = kTeleports;
+    adversary.seed = 1;
+    const hy::ExecutionResult teleported = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, {}, adversary);
+
+    const std::string formula = lo::to_string(s.phi);
+    const auto write_run = [&](const std::string& stem, const hy::ExecutionResult& r) {
+      write_file(fs::path(o.out_dir) / (stem + ".json"), hy::trajectory_json(r, plan, o.world, formula));
+      write_file(fs::path(o.out_dir) / (stem + ".svg"),
+                 ab::draw_svg(s.world, &*s.t, ab::SvgOptions{}, hy::trajectory_overlays(r)));
+    };
+    write_run("example1", sampled);
+    write_run("example1-event", event);
+    write_run("example1-teleports", teleported);
+
+    std::cout << "# Example 1 (Fainekos, Kress-Gazit & Pappas 2005, Sec. VII)\n\n"
+              << "world `" << o.world << "`, φ = `" << formula << "`, start (" << s.x0.x() << ", "
+              << s.x0.y() << ")\n\n"
+              << "| quantity | paper | tlmp |\n|---|---|---|\n"
+              << "| triangles (FTS states) | " << kPaperTriangles << " | " << stats.triangles << " |\n"
+              << "| Büchi states | " << kPaperBuchiStates << " | " << stats.buchi_states << " |\n"
+              << "| product states | " << kPaperProductStates << " | " << stats.product_states
+              << " reachable |\n"
+              << "| product states, the paper's count \\|Q\\|·\\|S\\| + \\|S0\\| | "
+              << kPaperProductStates << " | " << stats.full_product_states << " |\n"
+              << "| plan (hops) | — | " << plan.prefix.size() << " steps, "
+              << (plan.halts ? "halts" : "cycles") << " |\n"
+              << "| divergences, sampled run (dt = " << o.sample_dt << " s) | circled in Fig. 1 | "
+              << sampled.divergences << " |\n"
+              << "| replans, sampled run | one per divergence | " << sampled.trajectory.replans.size()
+              << " |\n"
+              << "| missed transitions, sampled run | \"many\" | " << sampled.missed_transitions << " |\n"
+              << "| completes φ | yes | " << (sampled.accepted ? "yes" : "no") << " |\n\n"
+              << "Times: triangulation " << fixed(1000 * s.seconds_triangulate, 1) << " ms, translation "
+              << fixed(1000 * s.seconds_translate, 1) << " ms, product "
+              << fixed(1000 * stats.seconds_product, 1) << " ms, search "
+              << fixed(1000 * stats.seconds_search, 1) << " ms.\n\n";
+
+    std::cout << "## Closed-loop runs\n\n"
+              << "| run | accepted | crossings | teleports | missed | divergences | replans | "
+                 "word ⊨ φ | simulated s | wall ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    print_run_line("event-driven", event, lo::evaluate(s.phi, event.observed_word));
+    print_run_line("sampled, dt = " + fixed(o.sample_dt, 2) + " s", sampled,
+                   lo::evaluate(s.phi, sampled.observed_word));
+    print_run_line("event-driven, K = 3 teleports (seed 1)", teleported,
+                   lo::evaluate(s.phi, teleported.observed_word));
+    std::cout << '\n';
+
+    if (o.seeds > 0) {
+      std::size_t accepted = 0, satisfied = 0, teleports = 0;
+      double replans = 0, divergences = 0, crossings = 0, triangles = 0;
+      std::size_t max_replans = 0;
+      const auto start = Clock::now();
+      for (std::size_t seed = 1; seed <= o.seeds; ++seed) {
+        hy::AdversaryOptions a;
+        a.teleports = kTeleports;
+        a.seed = seed;
+        const hy::ExecutionResult r = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, {}, a);
+        accepted += r.accepted ? 1 : 0;
+        satisfied += lo::evaluate(s.phi, r.observed_word) ? 1 : 0;
+        teleports += r.trajectory.teleports.size();
+        replans += static_cast<double>(r.trajectory.replans.size());
+        max_replans = std::max(max_replans, r.trajectory.replans.size());
+        divergences += static_cast<double>(r.divergences);
+        crossings += static_cast<double>(r.crossings);
+        triangles += static_cast<double>(triangles_entered(r));
+      }
+      const double n = static_cast<double>(o.seeds);
+      std::cout << "## Against the adversary (Definition 1): K = " << kTeleports
+                << " random teleports, seeds 1.." << o.seeds << ", event-driven supervision\n\n"
+                << "| runs | all accepted | words ⊨ φ | teleports made | mean replans | max replans | "
+                   "mean divergences | mean crossings | wall s |\n|---|---|---|---|---|---|---|---|---|\n"
+                << "| " << o.seeds << " | " << (accepted == o.seeds ? "yes" : "no") << " (" << accepted
+                << ") | " << satisfied << " | " << teleports << " | " << fixed(replans / n) << " | "
+                << max_replans << " | " << fixed(divergences / n) << " | " << fixed(crossings / n)
+                << " | " << fixed(seconds_since(start), 2) << " |\n\n";
+      if (accepted != o.seeds || satisfied != o.seeds) {
+        std::cerr << "example1: some adversarial runs did not satisfy φ\n";
+        return 1;
+      }
+    }
+    std::cout << "Picture (Fig. 1: the sampled run, divergences circled): "
+              << (fs::path(o.out_dir) / "example1.svg").string() << "\nTrajectories: "
+              << (fs::path(o.out_dir) / "example1.json").string() << ", example1-event.json, "
+              << "example1-teleports.json (and their .svg)\n";
+    const bool ok = event.accepted && sampled.accepted && teleported.accepted;
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "example1: error: " << e.what() << '\n';
+    return 2;
+  }
+}

@@ -1,0 +1,162 @@
+#pragma once
+/// \file
+/// The open-loop hybrid controller (paper Algorithms 1–2) and the closed-loop supervisor
+/// (Algorithm 3 with Remark 1) under the adversary of Definition 1, on the continuous
+/// dynamics x' = u of Sec. II simulated by the Simulator.
+///
+/// A plan step (q, s) → (q', s') is realised by the exit controller of q for the edge shared
+/// with q'; a halting cycle by the terminal controller of the final triangle. The supervisor
+/// tracks the Büchi automaton from the labels actually observed along the trajectory (the
+/// set of states B can be in after reading them — line 12's rule keeps one state of that set),
+/// declares a violation when no tracked state can still accept from the current triangle
+/// (Remark 1, through the policy), and otherwise replans from (T(x), s) with the policy
+/// (never redoing what is already satisfied).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tlmp/abstraction/svg.hpp"
+#include "tlmp/abstraction/triangulation.hpp"
+#include "tlmp/automata/buchi.hpp"
+#include "tlmp/hybrid/controller.hpp"
+#include "tlmp/hybrid/simulator.hpp"
+#include "tlmp/logic/semantics.hpp"
+#include "tlmp/planning/plan.hpp"
+
+namespace tlmp::hybrid {
+
+/// A jump of the robot made by the adversary (Definition 1).
+struct Teleport {
+  double t = 0;
+  Point from = Point::Zero();
+  Point to = Point::Zero();
+};
+
+/// A discrete transition of the trajectory: the robot entered triangle `to` from `from`
+/// (by a crossing found by root finding, or by a teleport).
+struct Transition {
+  double t = 0;
+  TriangleId from;
+  TriangleId to;
+  bool teleport = false;
+};
+
+/// A replanning event (Algorithm 3, line 15): from triangle and Büchi state at time t.
+struct Replan {
+  double t = 0;
+  TriangleId triangle;
+  automata::StateId buchi;
+  /// "teleport", "missed transition", "unexpected triangle", or "robot stopped" (it hit a wall,
+  /// came to rest, or did not leave its triangle within the controller's time bound)
+  std::string reason;
+};
+
+struct Trajectory {
+  std::vector<Sample> samples;          ///< every output_dt, every crossing, every teleport
+  std::vector<Transition> transitions;
+  std::vector<Teleport> teleports;
+  std::vector<Replan> replans;
+};
+
+enum class SupervisionMode {
+  EventDriven,  ///< the supervisor sees every crossing (root finding): nothing is missed
+  Sampled,      ///< the supervisor sees the position only every sample_dt (paper Fig. 1)
+};
+
+/// The adversary of Definition 1: `teleports` jumps at random instants within the first
+/// `horizon` seconds, to random points of the free space (uniform by area, in x0's connected
+/// component) that do not falsify the specification (checked on the product: some tracked
+/// Büchi state can still accept from the target triangle); reproducible by `seed`. Or a
+/// scripted list of (time, target) jumps.
+struct AdversaryOptions {
+  std::size_t teleports = 0;
+  std::uint64_t seed = 0;
+  double horizon = 0;  ///< 0: the open-loop plan's duration estimate (sum of exit-time bounds)
+  struct Scripted {
+    double t = 0;
+    Point to = Point::Zero();
+  };
+  std::vector<Scripted> script;  ///< when non-empty, used instead of random jumps
+};
+
+struct ExecutionOptions {
+  SupervisionMode mode = SupervisionMode::EventDriven;
+  double sample_dt = 0.5;    ///< Sampled mode only; must be > 0
+  std::size_t laps = 1;      ///< rounds of a non-halting cycle before stopping
+  ControllerOptions controllers;
+  SimulatorOptions simulator;
+  double max_time = 1e5;     ///< bound on simulated time: beyond it the run stops, not accepted
+  std::size_t max_replans = 10'000;
+};
+
+struct ExecutionResult {
+  Trajectory trajectory;
+  bool accepted = false;   ///< the plan's goal reached (halted, or `laps` cycles done) with no violation
+  bool violated = false;   ///< Remark 1: the observed labels already falsify φ
+  std::string stop_reason; ///< why the run ended, one phrase
+  std::size_t crossings = 0;
+  std::size_t divergences = 0;          ///< supervision instants where T(x) was not the expected triangle
+  /// Sampled: transitions (crossings, and teleports into another triangle) the supervisor did
+  /// not see — it sees at most one per sample instant, from its last seen triangle to T(x).
+  std::size_t missed_transitions = 0;
+  std::size_t laps_completed = 0;
+  std::vector<automata::StateId> final_buchi;  ///< the tracked Büchi states at the end
+  /// The observed label word: the label set of each triangle the robot actually entered, in
+  /// order (the start triangle first; crossings and teleports; in the sampled mode also those
+  /// the supervisor missed), the last one repeated forever when the robot halts or the run stops
+  /// early (after `laps` laps: the plan's cycle from there).
+  logic::LassoWord observed_word;
+  SimulatorStats simulator_stats;
+  double seconds = 0;  ///< wall-clock time of the execution
+  /// Remarks on the run, one sentence each (e.g. a random teleport skipped because no target
+  /// that keeps φ satisfiable was found).
+  std::vector<std::string> notes;
+};
+
+/// Algorithms 1–2: planner.plan() (which must start in T(x0)) realised by controllers without
+/// supervision and without adversary: each step by the exit controller of its triangle towards
+/// the next one, switched at the crossing found by root finding, then the terminal controller
+/// of a halting plan's goal until the robot halts, or `laps` rounds of a recurrence cycle. A
+/// crossing into another triangle than planned ends the run (divergences = 1, not accepted).
+/// A step that must leave by the edge it entered (a U-turn of the plan) first runs the terminal
+/// controller for ln 2 / k, so that the robot really enters the triangle. options.mode and
+/// sample_dt are not used. Throws std::invalid_argument for bad options or x0.
+ExecutionResult run_open_loop(const abstraction::Triangulation& t, const automata::Buchi& b,
+                              const planning::Planner& planner, const Point& x0,
+                              const ExecutionOptions& options = {});
+
+/// Algorithm 3 with Remark 1, against the adversary. The supervisor tracks the Büchi states
+/// consistent with the labels it has seen; at each transition it sees (every crossing, or one
+/// jump per sample instant) it advances along the plan or — a divergence — declares a violation
+/// when no tracked state can accept from T(x) (Planner::can_accept), else replans from
+/// (T(x), s) for the tracked state of least cost-to-go. Between samples the current field goes
+/// on acting after the robot left its triangle, saturated at u_max; a wall stops the robot. The
+/// adversary's jumps are transitions like crossings; after the goal is reached the robot waits
+/// for the remaining ones. Ends accepted (halted in the goal / `laps` laps, and no jump
+/// pending), violated, or at max_time / max_replans. Throws std::invalid_argument for bad
+/// options (sample_dt ≤ 0, laps 0, horizon < 0, a scripted jump at a negative time or to a
+/// target outside x0's part of the free space, x0 outside the free space or not where the
+/// planner's plan starts).
+ExecutionResult run_closed_loop(const abstraction::Triangulation& t, const automata::Buchi& b,
+                                const planning::Planner& planner, const Point& x0,
+                                const ExecutionOptions& options = {},
+                                const AdversaryOptions& adversary = {});
+
+/// The trajectory file TRAJ.json of `tlmp simulate --out` (docs/hybrid.md): one JSON object
+/// with samples [[t, x, y], …], transitions [{t, from, to, teleport}], teleports
+/// [{t, from: [x, y], to: [x, y]}], replans [{t, triangle, buchi, reason}], the plan
+/// {halts, prefix, cycle} (steps {triangle, buchi, point}), the summary counts, `world` and
+/// `formula` as given. Numbers are written so that they read back to the same doubles.
+std::string trajectory_json(const ExecutionResult& result, const planning::Plan& plan,
+                            std::string_view world, std::string_view formula);
+
+/// The trajectory as SVG overlays for abstraction::draw_svg, like the paper's Fig. 1: the
+/// continuous path (one polyline between teleports), each teleport as a dashed jump, and a
+/// circle at every replan (divergence) and at every teleport target.
+std::vector<abstraction::SvgPolyline> trajectory_overlays(const ExecutionResult& result);
+
+}  // namespace tlmp::hybrid
