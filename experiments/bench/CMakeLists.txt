@@ -25,3 +25,10 @@ add_executable(bench_translate translate_table.cpp)
 target_link_libraries(bench_translate PRIVATE tlmp::automata tlmp::options)
 target_compile_definitions(bench_translate PRIVATE
   TLMP_BENCHMARKS_DIR="${PROJECT_SOURCE_DIR}/experiments/benchmarks")
+
+# Closed-loop crossings per second and replanning latency (policy vs fresh search).
+if(TARGET tlmp::hybrid)
+  add_executable(bench_hybrid bench_hybrid.cpp)
+  target_link_libraries(bench_hybrid PRIVATE tlmp::hybrid tlmp::planning tlmp::options)
+  target_compile_definitions(bench_hybrid PRIVATE TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
+endif()

@@ -1,0 +1,159 @@
+// Hybrid-module benchmark (issue 6, item 9): simulated crossings per second of the closed loop,
+// and replanning latency through the feedback policy against a fresh search, on the paper's
+// Example 1 world and on the same world refined to about 10^5 triangles. Prints Markdown tables.
+//   bench_hybrid [--world PATH] [--triangles N] [--replans K]
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tlmp/abstraction/triangulation.hpp"
+#include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/automata/translate.hpp"
+#include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/logic/parse.hpp"
+#include "tlmp/planning/plan.hpp"
+
+namespace {
+
+namespace ab = tlmp::abstraction;
+namespace hy = tlmp::hybrid;
+namespace pl = tlmp::planning;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+struct Options {
+  std::string world = TLMP_WORLDS_DIR "/example1.json";
+  std::size_t triangles = 100'000;
+  std::size_t replans = 200;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--world") o.world = value();
+    else if (arg == "--triangles") o.triangles = std::stoul(value());
+    else if (arg == "--replans") o.replans = std::stoul(value());
+    else throw std::invalid_argument("unknown option " + arg + " (options: --world P --triangles N --replans K)");
+  }
+  return o;
+}
+
+/// Points uniform by area over the triangulation (for replanning probes).
+std::vector<ab::Point> random_points(const ab::Triangulation& t, std::size_t n, std::mt19937_64& rng) {
+  std::vector<double> areas;
+  for (const ab::Triangle& tri : t.triangles()) areas.push_back(tri.area);
+  std::discrete_distribution<std::size_t> pick(areas.begin(), areas.end());
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<ab::Point> points;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ab::Triangle& tri = t.triangles()[pick(rng)];
+    double a = unit(rng), b = unit(rng);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    const ab::Point& v0 = t.vertices()[tri.vertex[0]];
+    points.push_back(v0 + a * (t.vertices()[tri.vertex[1]] - v0) + b * (t.vertices()[tri.vertex[2]] - v0));
+  }
+  return points;
+}
+
+void run_world(const std::string& name, const ab::Workspace& w, const ab::MeshOptions& mesh,
+               const std::string& formula, std::size_t replans) {
+  const ab::Triangulation t = ab::triangulate(w, mesh);
+  const auto phi = tlmp::logic::parse_formula_or_throw(formula);
+  const auto b = tlmp::automata::translate(phi, pl::translate_options_for(t, phi));
+  const ab::Point x0 = *w.initial;
+  auto start = Clock::now();
+  const pl::Planner planner(t, b, x0);
+  const double seconds_planner = seconds_since(start);
+
+  // Crossings per second: event-driven closed loop with 3 teleports over 5 seeds.
+  std::size_t crossings = 0;
+  double seconds = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    hy::AdversaryOptions adversary;
+    adversary.teleports = 3;
+    adversary.seed = seed;
+    const hy::ExecutionResult r = hy::run_closed_loop(t, b, planner, x0, {}, adversary);
+    crossings += r.crossings;
+    seconds += r.seconds;
+  }
+  // Replanning latency from random points with the automaton in an initial state's successor
+  // on T(x)'s label: the policy (Planner::replan from a product state) against a fresh
+  // Planner built from that point.
+  std::mt19937_64 rng(42);
+  std::vector<double> policy_ms, fresh_ms, lookup_ns;
+  for (const ab::Point& x : random_points(t, replans, rng)) {
+    const auto q = t.locate(x).triangle;
+    if (!q) continue;
+    const auto& a = planner.product();
+    std::optional<tlmp::automata::StateId> s;
+    for (std::uint32_t b_state = 0; b_state < a.buchi_states && !s; ++b_state) {
+      const auto p = a.find(q->value(), tlmp::automata::StateId(b_state));
+      if (p && planner.policy().can_accept(*p)) s = tlmp::automata::StateId(b_state);
+    }
+    if (!s) continue;
+    start = Clock::now();
+    const auto step = planner.next_step(*q, *s);
+    lookup_ns.push_back(1e9 * seconds_since(start));
+    if (!step) continue;
+    start = Clock::now();
+    const pl::Plan replanned = planner.replan(x, *s);
+    policy_ms.push_back(1e3 * seconds_since(start));
+    if (fresh_ms.size() < 20) {  // a fresh search costs a whole product: sample fewer
+      start = Clock::now();
+      const pl::Planner fresh(t, b, x);
+      fresh_ms.push_back(1e3 * seconds_since(start));
+    }
+    if (!replanned.satisfiable) std::cerr << "bench_hybrid: a replan from a live state failed\n";
+  }
+  std::cout << "| " << name << " | " << t.num_triangles() << " | " << b.num_states() << " | "
+            << planner.product().num_states() << " | " << 1e3 * seconds_planner << " | "
+            << crossings << " | " << (seconds > 0 ? crossings / seconds : 0) << " | "
+            << median(lookup_ns) << " | " << median(policy_ms) << " | " << median(fresh_ms)
+            << " |\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parse_options(argc, argv);
+    const ab::Workspace w = ab::load_world(o.world);
+    if (!w.initial) throw std::invalid_argument(o.world + ": the world has no initial point");
+    const std::string formula = "F area1 & F area2 & F area3 & F area4";
+    std::cout << "## Closed loop and replanning: " << formula << "\n\n"
+              << "Crossings per second: event-driven closed loop, K = 3 teleports, seeds 1..5. "
+                 "Replanning: medians over random points of the free space (policy lookup "
+                 "next_step, Planner::replan through the policy, a fresh Planner from the point).\n\n"
+              << "| world | triangles | Büchi states | product states | planner ms | crossings | "
+                 "crossings/s | next_step ns | replan (policy) ms | fresh search ms |\n"
+              << "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+    run_world("example1", w, w.mesh, formula, o.replans);
+    // The same world refined: triangles ≈ 1.25 × free area / max_area (make_world's rule).
+    double free_area = 0;
+    const ab::Triangulation coarse = ab::triangulate(w, w.mesh);
+    for (const ab::Triangle& tri : coarse.triangles()) free_area += tri.area;
+    ab::MeshOptions fine = w.mesh;
+    fine.max_area = 1.25 * free_area / static_cast<double>(o.triangles);
+    run_world("example1 refined", w, fine, formula, o.replans);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_hybrid: error: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}
