@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "planning_options.hpp"
 #include "tlmp/abstraction/svg.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
@@ -49,37 +50,6 @@ struct PlanArgs {
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string point_text(const ab::Point& x) {
-  std::ostringstream out;
-  out << '(' << x.x() << ", " << x.y() << ')';
-  return out.str();
-}
-
-/// One coordinate of --from: a finite number and nothing else.
-double coordinate(const std::string& text, const std::string& whole) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || !std::isfinite(v)) {
-    throw UsageError("--from '" + whole + "': expected X,Y (two finite numbers separated by a comma)");
-  }
-  return v;
-}
-
-ab::Point parse_point(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
-    throw UsageError("--from '" + text + "': expected X,Y (two finite numbers separated by a comma)");
-  }
-  return {coordinate(text.substr(0, comma), text), coordinate(text.substr(comma + 1), text)};
-}
-
-pl::CostModel cost_model(const std::string& name) {
-  if (name == "hops") return pl::CostModel::Hops;
-  if (name == "length") return pl::CostModel::Length;
-  throw UsageError("--cost '" + name + "': unknown cost model (use hops or length)");
 }
 
 /// The world's mesh field, with the command line's values in place of its own (as `tlmp

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "planning_options.hpp"
 #include "tlmp/abstraction/svg.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
@@ -58,31 +59,6 @@ struct SimulateArgs {
   bool json = false;
 };
 
-std::string point_text(const ab::Point& x) {
-  std::ostringstream out;
-  out << '(' << x.x() << ", " << x.y() << ')';
-  return out.str();
-}
-
-/// One coordinate of --from: a finite number and nothing else.
-double coordinate(const std::string& text, const std::string& whole) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || !std::isfinite(v)) {
-    throw UsageError("--from '" + whole + "': expected X,Y (two finite numbers separated by a comma)");
-  }
-  return v;
-}
-
-ab::Point parse_point(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
-    throw UsageError("--from '" + text + "': expected X,Y (two finite numbers separated by a comma)");
-  }
-  return {coordinate(text.substr(0, comma), text), coordinate(text.substr(comma + 1), text)};
-}
-
 /// A whole number in [min, max] given to `option`.
 std::size_t count(const std::string& option, const std::string& text, long long min, long long max) {
   const char* begin = text.c_str();
@@ -94,12 +70,6 @@ std::size_t count(const std::string& option, const std::string& text, long long 
                      " to " + std::to_string(max));
   }
   return static_cast<std::size_t>(v);
-}
-
-pl::CostModel cost_model(const std::string& name) {
-  if (name == "hops") return pl::CostModel::Hops;
-  if (name == "length") return pl::CostModel::Length;
-  throw UsageError("--cost '" + name + "': unknown cost model (use hops or length)");
 }
 
 void write_text(const std::string& file, const std::string& what, const std::string& text) {

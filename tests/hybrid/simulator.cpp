@@ -532,12 +532,17 @@ TEST_CASE("terminal field k (c − x): Converged near c, samples on the exponent
     RC_ASSERT(r.reason == StopReason::Converged);
     RC_ASSERT(r.crossings.empty());
     RC_ASSERT((r.x - c).norm() * k < options.halt_speed);
+    // Global error of the integration at rtol 1e-10 over the ~ln(10^7)/k time units of decay:
+    // a few 1e-9 per unit of |x0 - c|, so 1e-8 × (1 + |x0 - c|).
     for (const Sample& s : samples)
-      RC_ASSERT((s.x - (c + std::exp(-k * s.t) * (x0 - c))).norm() <= 1e-8);
-    // The first output point at which the closed-form speed is below halt_speed.
-    const auto speed = [&](double time) { return k * std::exp(-k * time) * (x0 - c).norm(); };
-    RC_ASSERT(speed(r.t) < options.halt_speed * (1 + 1e-6));
-    RC_ASSERT(speed(r.t - options.output_dt) >= options.halt_speed * (1 - 1e-6));
+      RC_ASSERT((s.x - (c + std::exp(-k * s.t) * (x0 - c))).norm() <= 1e-8 * (1 + (x0 - c).norm()));
+    // Converged is reported at the first output point whose numerical speed |u(x)| is below
+    // halt_speed: the sample before the last one is still at or above it.
+    RC_ASSERT(samples.size() >= 2u);
+    const Sample& before = samples[samples.size() - 2];
+    RC_ASSERT(samples.back().t - before.t <= options.output_dt * (1 + 1e-12));
+    RC_ASSERT(field(before.x).norm() >= options.halt_speed);
+    RC_ASSERT(field(r.x).norm() < options.halt_speed);
   });
 }
 
