@@ -175,7 +175,7 @@ void register_automata_commands(CLI::App& app, int& status) {
   translate->add_option("--exclusive,-e", t->exclusive,
                         "a group of mutually exclusive propositions, comma separated (repeatable)");
   translate->add_option("--max-states", t->max_states, "state limit of every stage")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least_one())
       ->capture_default_str();
   translate->callback([t, &status] { status = run_translate(*t); });
 

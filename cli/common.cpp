@@ -49,4 +49,16 @@ std::vector<FormulaInput> read_formulas(const std::string& formula, const std::s
 
 void print_json(const nlohmann::json& value) { std::cout << value.dump() << '\n'; }
 
+CLI::Validator at_least_one() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos &&
+            text.find_first_not_of('0') != std::string::npos) {
+          return {};
+        }
+        return "expected a whole number >= 1, got '" + text + "'";
+      },
+      "N >= 1");
+}
+
 }  // namespace tlmp::cli

@@ -2,6 +2,7 @@
 // Shared by the tlmp subcommands: the error type that maps to exit status 2, formula input
 // from the command line or a file, and JSON output.
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <stdexcept>
@@ -31,6 +32,10 @@ struct FormulaInput {
 /// Parses the formula given on the command line, or every non-empty line of FILE that is not a
 /// `#` comment. A parse error throws UsageError with SOURCE:LINE:COLUMN and the caret lines.
 std::vector<FormulaInput> read_formulas(const std::string& formula, const std::string& file);
+
+/// CLI11 check for state limits (--max-states, --max-product-states): a whole number >= 1,
+/// with a message a user can read (CLI::PositiveNumber prints the whole double range).
+CLI::Validator at_least_one();
 
 /// Prints one JSON value on stdout, as `--json` promises.
 void print_json(const nlohmann::json& value);

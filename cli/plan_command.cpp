@@ -342,7 +342,7 @@ void register_plan_command(CLI::App& app, int& status) {
       ->capture_default_str();
   command->add_option("--max-product-states", args->max_product_states,
                       "stop with an error beyond this many reachable product states")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least_one())
       ->capture_default_str();
   command->add_option("--max-area", args->max_area, "refine until no triangle is larger (overrides the world's mesh.max_area)");
   command->add_option("--max-edge", args->max_edge, "refine until no edge is longer (overrides mesh.max_edge)");

@@ -6,12 +6,11 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "memory_hints.hpp"
 
 namespace tlmp::automata {
+
+using detail::advise_huge_pages;
 
 namespace {
 
@@ -40,26 +39,6 @@ void check_csr(const CsrGraph& g, const char* caller) {
            " of " + std::to_string(n));
     }
   }
-}
-
-/// Asks for transparent huge pages on a large array about to be filled (a hint: first-touch
-/// page faults drop 512-fold, a sixth of Tarjan's time on 16M vertices; untouched capacity
-/// stays unbacked). Same helper as in product.cpp.
-template <class T>
-void advise_huge_pages(const std::vector<T>& v) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t kWorthIt = std::size_t{8} << 20;
-  const std::size_t bytes = v.capacity() * sizeof(T);
-  const long page = ::sysconf(_SC_PAGESIZE);
-  if (bytes < kWorthIt || page <= 0) return;
-  const auto page_size = static_cast<std::uintptr_t>(page);
-  const auto end = reinterpret_cast<std::uintptr_t>(v.data()) + bytes;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + page_size - 1) / page_size *
-                     page_size;
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)v;
-#endif
 }
 
 /// Tarjan's algorithm with the call stack made explicit: a frame is a vertex, the position of

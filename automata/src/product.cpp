@@ -9,12 +9,11 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "memory_hints.hpp"
 
 namespace tlmp::automata {
+
+using detail::advise_huge_pages;
 
 namespace product_detail {
 
@@ -52,27 +51,6 @@ std::uint64_t physical_memory_bytes() {
   const long page_size = ::sysconf(_SC_PAGESIZE);
   if (pages <= 0 || page_size <= 0) return 0;
   return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
-}
-
-/// Asks the kernel for transparent huge pages on a large array the construction is about to
-/// fill: first-touch page faults drop 512-fold, which saves about a third of the build time of
-/// a 16M-state product. A hint only (no effect off Linux or when THP is disabled); untouched
-/// capacity stays unbacked either way.
-template <class T>
-void advise_huge_pages(const std::vector<T>& v) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t kWorthIt = std::size_t{8} << 20;
-  const std::size_t bytes = v.capacity() * sizeof(T);
-  const long page = ::sysconf(_SC_PAGESIZE);
-  if (bytes < kWorthIt || page <= 0) return;
-  const auto page_size = static_cast<std::uintptr_t>(page);
-  const auto end = reinterpret_cast<std::uintptr_t>(v.data()) + bytes;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + page_size - 1) / page_size *
-                     page_size;
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)v;
-#endif
 }
 
 /// Bad LetteredSystems are rejected with a message instead of indexing out of bounds.

@@ -512,24 +512,7 @@ class GbaBuilder {
 
 /// Keeps the states in `keep`, renumbered in order, in place; edges to dropped states go.
 void restrict_to(Gba& gba, const std::vector<bool>& keep) {
-  std::vector<std::uint32_t> id(gba.out.size(), 0);
-  std::uint32_t n = 0;
-  for (std::size_t s = 0; s < gba.out.size(); ++s) {
-    if (keep[s]) id[s] = n++;
-  }
-  for (std::size_t s = 0; s < gba.out.size(); ++s) {
-    if (!keep[s]) continue;
-    auto& edges = gba.out[s];
-    std::erase_if(edges, [&](const GbaEdge& e) { return !keep[e.to]; });
-    for (GbaEdge& e : edges) e.to = id[e.to];
-    if (id[s] != s) gba.out[id[s]] = std::move(edges);
-  }
-  gba.out.resize(n);
-  std::vector<std::uint32_t> initial;
-  for (std::uint32_t s : gba.initial) {
-    if (keep[s]) initial.push_back(id[s]);
-  }
-  gba.initial = std::move(initial);
+  restrict_states(gba.out, gba.initial, keep);
 }
 
 /// Removes the states that are unreachable or cannot reach an accepting SCC (a non-trivial SCC

@@ -14,28 +14,12 @@ namespace {
 
 /// Keeps the states in `keep`, renumbered in order, in place; edges to dropped states go.
 void restrict_to(BaGraph& ba, const std::vector<bool>& keep) {
-  std::vector<std::uint32_t> id(ba.out.size(), 0);
-  std::uint32_t n = 0;
-  for (std::size_t s = 0; s < ba.out.size(); ++s) {
-    if (keep[s]) id[s] = n++;
+  const std::size_t n = ba.out.size();
+  const std::vector<std::uint32_t> id = restrict_states(ba.out, ba.initial, keep);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (keep[s]) ba.accepting[id[s]] = ba.accepting[s];
   }
-  for (std::size_t s = 0; s < ba.out.size(); ++s) {
-    if (!keep[s]) continue;
-    auto& edges = ba.out[s];
-    std::erase_if(edges, [&](const BaEdge& e) { return !keep[e.to]; });
-    for (BaEdge& e : edges) e.to = id[e.to];
-    if (id[s] != s) {
-      ba.out[id[s]] = std::move(edges);
-      ba.accepting[id[s]] = ba.accepting[s];
-    }
-  }
-  ba.out.resize(n);
-  ba.accepting.resize(n);
-  std::vector<std::uint32_t> initial;
-  for (std::uint32_t s : ba.initial) {
-    if (keep[s]) initial.push_back(id[s]);
-  }
-  ba.initial = std::move(initial);
+  ba.accepting.resize(ba.out.size());
 }
 
 /// Removes unreachable states and those that cannot reach an accepting cycle (SCC-based, GO

@@ -165,6 +165,34 @@ std::vector<bool> reachable_from(const std::vector<std::vector<Edge>>& out,
   return reachable;
 }
 
+/// Keeps the states in `keep`, renumbered in order, in place: edges to dropped states go,
+/// initial states are renumbered. Returns the new id of each kept state (for data kept per
+/// state beside the graph) and leaves `out` with the kept states only.
+template <class Edge>
+std::vector<std::uint32_t> restrict_states(std::vector<std::vector<Edge>>& out,
+                                           std::vector<std::uint32_t>& initial,
+                                           const std::vector<bool>& keep) {
+  std::vector<std::uint32_t> id(out.size(), 0);
+  std::uint32_t n = 0;
+  for (std::size_t s = 0; s < out.size(); ++s) {
+    if (keep[s]) id[s] = n++;
+  }
+  for (std::size_t s = 0; s < out.size(); ++s) {
+    if (!keep[s]) continue;
+    auto& edges = out[s];
+    std::erase_if(edges, [&](const Edge& e) { return !keep[e.to]; });
+    for (Edge& e : edges) e.to = id[e.to];
+    if (id[s] != s) out[id[s]] = std::move(edges);
+  }
+  out.resize(n);
+  std::vector<std::uint32_t> kept_initial;
+  for (std::uint32_t s : initial) {
+    if (keep[s]) kept_initial.push_back(id[s]);
+  }
+  initial = std::move(kept_initial);
+  return id;
+}
+
 /// Successor lists as plain vertex numbers.
 inline Components strongly_connected(const std::vector<std::vector<std::uint32_t>>& successors) {
   return strongly_connected(successors, [](std::uint32_t w) { return w; });

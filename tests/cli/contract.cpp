@@ -54,6 +54,16 @@ TEST_CASE("bad usage exits 2 with tlmp: error") {
   }
 }
 
+TEST_CASE("state limits must be whole numbers >= 1, said in words") {
+  for (const std::string bad : {"0", "-4", "12x", "1e3"}) {
+    Run r = tlmp({"translate", "F a", "--max-states", bad});
+    INFO("--max-states " << bad << " stderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("--max-states: expected a whole number >= 1, got '" + bad + "'"));
+  }
+  CHECK(tlmp({"translate", "F a", "--max-states", "3"}).status == 0);
+}
+
 TEST_CASE("a malformed formula is reported with column and caret, exit 2") {
   Run r = tlmp({"ltl", "print", "a U"});
   CHECK(r.status == 2);
