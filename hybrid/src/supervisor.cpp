@@ -176,6 +176,11 @@ class PlanCursor {
     const std::size_t p = plan_.prefix.size();
     return !plan_.halts && index_ > p && (index_ - p) % plan_.cycle.size() == 0;
   }
+  /// The current step is cycle[0] of a non-halting plan (a lap begins here).
+  bool at_cycle_start() const {
+    const std::size_t p = plan_.prefix.size();
+    return !plan_.halts && index_ >= p && (index_ - p) % plan_.cycle.size() == 0;
+  }
   /// The steps after the current one, for one cycle's length (the observed word's cycle).
   std::vector<pl::PlanStep> one_cycle_ahead() const {
     std::vector<pl::PlanStep> steps;
@@ -285,6 +290,7 @@ class Execution {
                                     " (plan from the same start point)");
       }
       cursor_.emplace(plan);
+      note_cycle_entry();
       start_step();
       loop();
     }
@@ -467,6 +473,7 @@ class Execution {
     if (next && next->triangle == q_) {
       at_lap_boundary_ = cursor_->advance();
       if (at_lap_boundary_) ++result_.laps_completed;
+      note_cycle_entry();
       start_step();
       return;
     }
@@ -566,6 +573,9 @@ class Execution {
     result_.trajectory.replans.push_back({t_, q_, *best, reason});
     cursor_.emplace(std::move(plan));
     at_lap_boundary_ = false;
+    lap_start_.reset();
+    previous_lap_start_.reset();
+    note_cycle_entry();
     start_step();
   }
 
@@ -717,6 +727,14 @@ class Execution {
     }
   }
 
+  /// Remembers when the robot entered cycle[0] of the current plan, so that a run ended after
+  /// its laps knows when its last lap began (Trajectory::cycle_from).
+  void note_cycle_entry() {
+    if (!cursor_->at_cycle_start()) return;
+    previous_lap_start_ = lap_start_;
+    lap_start_ = t_;
+  }
+
   // ---- the end ----
 
   bool goal_reached() const {
@@ -735,6 +753,7 @@ class Execution {
     for (TriangleId q : entered_) letters.push_back(observations_.letter(q));
     logic::LassoWord& word = result_.observed_word;
     if (result_.accepted && cursor_ && !cursor_->plan().halts) {
+      result_.trajectory.cycle_from = previous_lap_start_;
       word.prefix = std::move(letters);
       for (const pl::PlanStep& step : cursor_->one_cycle_ahead()) {
         word.cycle.push_back(observations_.letter(step.triangle));
@@ -771,6 +790,8 @@ class Execution {
   bool resting_ = false;
   bool halted_ = false;
   bool at_lap_boundary_ = false;
+  std::optional<double> lap_start_;           // the last entry into cycle[0]
+  std::optional<double> previous_lap_start_;  // the one before: where the last lap began
   bool done_ = false;
 
   // Sampled supervision.

@@ -129,6 +129,7 @@ std::string trajectory_json(const ExecutionResult& result, const planning::Plan&
     j.raw(", ").key("reason").string(r.reason).raw("}");
   }
   j.raw(trajectory.replans.empty() ? "]" : "\n  ]");
+  if (trajectory.cycle_from) j.raw(",\n  ").key("cycle_from").number(*trajectory.cycle_from);
   j.raw("\n}\n");
   return j.take();
 }

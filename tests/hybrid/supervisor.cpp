@@ -367,8 +367,27 @@ TEST_CASE("recurrence plans run the requested number of laps") {
       }
       CHECK(in_area1 >= laps);
       CHECK(in_area2 >= laps);
+      // cycle_from marks where the last lap began: the transitions from there on visit exactly
+      // one plan cycle, ending where it started (cycle[0]).
+      REQUIRE(r->trajectory.cycle_from);
+      std::vector<ab::TriangleId> last_lap;
+      for (const auto& c : r->trajectory.transitions) {
+        if (c.t > *r->trajectory.cycle_from) last_lap.push_back(c.to);
+      }
+      REQUIRE(last_lap.size() == plan.cycle.size());
+      CHECK(last_lap.back() == plan.cycle.front().triangle);
+      for (std::size_t i = 0; i + 1 < plan.cycle.size(); ++i) {
+        CHECK(last_lap[i] == plan.cycle[i + 1].triangle);
+      }
     }
   }
+}
+
+TEST_CASE("halting runs have no periodic part") {
+  const Task task = example1("F area1 & F area2");
+  const hy::ExecutionResult r = hy::run_closed_loop(task.t, task.b, task.planner, task.x0);
+  REQUIRE(r.accepted);
+  CHECK_FALSE(r.trajectory.cycle_from);
 }
 
 TEST_CASE("a scripted teleport into a forbidden region is a violation (Remark 1)") {

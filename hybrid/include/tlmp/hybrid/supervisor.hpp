@@ -60,6 +60,12 @@ struct Trajectory {
   std::vector<Transition> transitions;
   std::vector<Teleport> teleports;
   std::vector<Replan> replans;
+  /// For an accepted run of a non-halting plan (ended after its laps): the time its last lap
+  /// began, the robot entering the cycle's first triangle. The infinite run the plan stands
+  /// for is the trajectory up to the end with [cycle_from, end) repeated forever, as the
+  /// observed word's cycle is that lap's labels; nothing for a halting or unfinished run (the
+  /// final state is held).
+  std::optional<double> cycle_from;
 };
 
 enum class SupervisionMode {
