@@ -179,8 +179,11 @@ AffineField interpolate(const std::array<Point, 3>& vertex, const std::array<Poi
   return field;
 }
 
-ExitController make_exit_controller(const abstraction::Triangulation& t, TriangleId q,
-                                    int exit_edge, const ControllerOptions& options) {
+namespace {
+
+/// The exit controller with exactly options.invariance_margin, or ControllerError.
+ExitController exit_controller_with_margin(const abstraction::Triangulation& t, TriangleId q,
+                                           int exit_edge, const ControllerOptions& options) {
   constexpr const char* kWhere = "make_exit_controller";
   validate_triangle(t, q, kWhere);
   if (exit_edge < 0 || exit_edge > 2) {
@@ -237,6 +240,28 @@ ExitController make_exit_controller(const abstraction::Triangulation& t, Triangl
   c.input_margin = u_max - fastest;
   c.height = exit_normal.dot(c.vertex[(exit_edge + 1) % 3] - c.vertex[exit_edge]);
   return c;
+}
+
+/// Below this fraction of u_max a relaxed margin is taken as 0 (any margin ≥ 0 certifies the
+/// invariance; the margin only buys robustness to numerical error).
+constexpr double kSmallestRelaxedMargin = 1e-4;
+
+}  // namespace
+
+ExitController make_exit_controller(const abstraction::Triangulation& t, TriangleId q,
+                                    int exit_edge, const ControllerOptions& options) {
+  ControllerOptions attempt = options;
+  for (;;) {
+    try {
+      return exit_controller_with_margin(t, q, exit_edge, attempt);
+    } catch (const ControllerError&) {
+      if (!options.relax_margin || attempt.invariance_margin == 0) throw;
+      // A sliver: at the vertex opposite the exit edge the velocity must point into the
+      // triangle's angle θ with clearance m from both sides, which needs sin(θ/2) ≥ m.
+      attempt.invariance_margin =
+          attempt.invariance_margin / 2 < kSmallestRelaxedMargin ? 0 : attempt.invariance_margin / 2;
+    }
+  }
 }
 
 TerminalController make_terminal_controller(const abstraction::Triangulation& t, TriangleId q,

@@ -325,10 +325,12 @@ void check_exit_certificate(const Vertices& v, int e, const ControllerOptions& o
   RC_ASSERT((c.field((v[0] + v[1] + v[2]) / 3) - mean).norm() <= 1e-12 * scale);
 }
 
+/// Exact margins: these tests judge the vertex programs at the requested margin.
 ControllerOptions options(double u_max, double margin) {
   ControllerOptions o;
   o.u_max = u_max;
   o.invariance_margin = margin;
+  o.relax_margin = false;
   return o;
 }
 
@@ -691,4 +693,21 @@ TEST_CASE("every interior edge of example1's triangulation gets a certified cont
     CHECK_NOTHROW(tlmp::hybrid::make_terminal_controller(t, TriangleId(static_cast<std::uint32_t>(q))));
   }
   CHECK(exits > 100);
+}
+
+TEST_CASE("a sliver gets an exit controller with a relaxed margin, or an error when not relaxed") {
+  // Apex angle 3° opposite exit edge 0: sin(1.5°) ≈ 0.026 < 0.05, so margin 0.05 is infeasible
+  // at vertex 0; halving once (0.025) is feasible.
+  const double deg = kPi / 180;
+  const Vertices v = {Point(0, 0), Point(1, -std::tan(1.5 * deg)), Point(1, std::tan(1.5 * deg))};
+  const ab::Triangulation t = one_triangle(v);
+  ControllerOptions strict = options(1, 0.05);
+  CHECK_THROWS_AS(tlmp::hybrid::make_exit_controller(t, kQ, 0, strict), ControllerError);
+  ControllerOptions relaxed = strict;
+  relaxed.relax_margin = true;
+  const ExitController c = tlmp::hybrid::make_exit_controller(t, kQ, 0, relaxed);
+  CHECK(c.invariance_margin >= 0.025 - 1e-9);
+  CHECK(c.invariance_margin < 0.05);
+  // The relaxed controller meets the conditions at the margin it reports.
+  check_exit_certificate(v, 0, options(1, 0.025), c);
 }

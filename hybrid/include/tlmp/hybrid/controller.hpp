@@ -40,10 +40,15 @@ struct ControllerOptions {
   double invariance_margin = 0.05;
   /// Terminal controller gain limit: k = min(k_max, u_max / max_i |c − v_i|).
   double k_max = 10;
+  /// When no exit controller meets invariance_margin — a sliver triangle, whose angle θ at the
+  /// vertex opposite the exit edge has sin(θ/2) < margin — halve the margin until one exists
+  /// (down to 0, which every non-degenerate triangle admits); ExitController::invariance_margin
+  /// says what was obtained. Off: such a triangle is a ControllerError.
+  bool relax_margin = true;
 };
 
-/// Thrown when no controller with the requested margins exists (a degenerate or extremely
-/// obtuse triangle with a large margin); the message names the triangle and the edge.
+/// Thrown when no controller with the requested margins exists (a degenerate triangle, or a
+/// sliver with relax_margin off); the message names the triangle and the edge.
 class ControllerError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
