@@ -7,11 +7,13 @@
 #include <stdexcept>
 
 #include "automata_commands.hpp"
+#include "check_controllers_command.hpp"
 #include "common.hpp"
 #include "ltl_commands.hpp"
 #include "plan_command.hpp"
 #include "simulate_command.hpp"
 #include "triangulate_command.hpp"
+#include "verify_command.hpp"
 #include "tlmp/logic/parse.hpp"
 
 namespace {
@@ -33,6 +35,8 @@ int main(int argc, char** argv) {
   tlmp::cli::register_triangulate_command(app, status);
   tlmp::cli::register_plan_command(app, status);
   tlmp::cli::register_simulate_command(app, status);
+  tlmp::cli::register_verify_command(app, status);
+  tlmp::cli::register_check_controllers_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -30,6 +30,10 @@ endif()
 if(TARGET tlmp::hybrid)
   tlmp_add_module_tests(hybrid)
 endif()
+if(TARGET tlmp::verify)
+  tlmp_add_module_tests(verify)
+endif()
+tlmp_add_module_tests(plot)
 
 # The command-line contract, run against the real binary.
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -71,4 +75,21 @@ if(TARGET tlmp::hybrid)
                              TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
   add_dependencies(test_cli_simulate tlmp)
   catch_discover_tests(test_cli_simulate TEST_PREFIX "cli/simulate: ")
+endif()
+
+# `tlmp verify` and `tlmp check-controllers` against the real binary (the verify module's
+# commands).
+if(TARGET tlmp::verify)
+  foreach(name IN ITEMS verify check_controllers)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.cpp)
+      add_executable(test_cli_${name} cli/${name}.cpp)
+      target_link_libraries(test_cli_${name} PRIVATE Catch2::Catch2WithMain nlohmann_json::nlohmann_json tlmp::options)
+      target_include_directories(test_cli_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_compile_definitions(test_cli_${name} PRIVATE TLMP_BINARY="$<TARGET_FILE:tlmp>"
+                                 TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
+      add_dependencies(test_cli_${name} tlmp)
+      string(REPLACE "_" "-" command ${name})
+      catch_discover_tests(test_cli_${name} TEST_PREFIX "cli/${command}: ")
+    endif()
+  endforeach()
 endif()

@@ -1,0 +1,125 @@
+#pragma once
+/// \file
+/// Property-based verification campaigns (issue 7): random worlds (random holes and regions),
+/// random satisfiable formulas over their regions, random adversaries; each case is planned,
+/// executed in closed loop and checked by the independent checkers of this module — the
+/// controller certificate, the continuous semantics, and the agreement of the discrete and the
+/// continuous verdicts. A case is a pure function of its seed, so a campaign is split into
+/// disjoint seed ranges (shards) and merged afterwards.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/logic/formula.hpp"
+
+namespace tlmp::verify {
+
+struct RandomWorldOptions {
+  double width = 10, height = 8;   ///< the boundary is [0, width] × [0, height]
+  std::size_t max_holes = 4;       ///< 0..max_holes random convex holes
+  std::size_t min_regions = 2, max_regions = 4;
+  /// Probability that a region is placed against another one (sharing part of its boundary) or
+  /// overlapping it, to exercise the closed-set semantics and non-exclusive labels.
+  double touching = 0.3;
+  double max_area = 1.5;           ///< mesh max_area written into the world
+  /// Probability that the initial point lies inside a region (otherwise outside all of them).
+  double start_in_region = 0.25;
+};
+
+/// A random world: random convex holes (disjoint, away from the boundary), random convex
+/// regions r1…rK inside the free space or meeting it (some touching or overlapping each other),
+/// and an initial point in the free space, outside every region or (start_in_region) inside one. Deterministic for the engine
+/// state; validated by abstraction::make_workspace.
+abstraction::Workspace random_world(std::mt19937_64& rng, const RandomWorldOptions& options = {});
+
+/// How the closed loop of a case is supervised.
+enum class CaseMode : std::uint8_t { EventDriven, Sampled };
+
+struct CampaignOptions {
+  RandomWorldOptions world;
+  std::size_t formula_size_min = 3, formula_size_max = 10;  ///< randltl tree sizes
+  /// Draws of a formula until one is satisfiable in the world (then the case is "skipped").
+  std::size_t formula_attempts = 20;
+  std::size_t max_teleports = 3;   ///< 0..max_teleports random jumps of the adversary
+  double sample_dt = 0.5;          ///< for Sampled cases
+  /// Every k-th case (by seed) is Sampled, the others EventDriven; 0: never sampled.
+  std::size_t sampled_every = 4;
+  /// Sampled cases draw a reach-avoid or recurrence-avoid task (with a G !c conjunct) with
+  /// this probability, so that the unseen-safety-violation finding has cases to count.
+  double sampled_safety = 0.6;
+  bool numerical_certificate = true;  ///< SUNDIALS confirmation of the used controllers
+};
+
+/// The outcome of one case. Properties (must hold in every EventDriven case that ran):
+/// `certified`; `continuous_entered` (the trajectory satisfies φ under the right-continuous
+/// reading of the signal); `discrete_continuous_agree` (logic::evaluate on the observed word =
+/// continuous_entered). Findings (measured, not required): `continuous_closed` (the verdict
+/// with regions as closed sets), and in Sampled cases `unseen_safety_violation`.
+struct CaseResult {
+  std::uint64_t seed = 0;
+  CaseMode mode = CaseMode::EventDriven;
+  std::string formula;              ///< as printed by logic::to_string
+  std::size_t triangles = 0, regions = 0, holes = 0, teleports = 0;
+  std::size_t formula_draws = 0;    ///< formulas drawn until a satisfiable one
+  bool skipped = false;             ///< no satisfiable formula within formula_attempts
+  bool accepted = false;            ///< the supervisor completed the task
+  bool supervisor_violated = false; ///< Remark 1 fired
+  bool certified = false;           ///< every controller the execution used is certified
+  std::size_t controllers = 0;
+  bool discrete = false;            ///< logic::evaluate(φ, observed word)
+  bool continuous_closed = false;
+  bool continuous_entered = false;
+  bool discrete_continuous_agree = false;
+  double robustness = 0;
+  std::size_t crossings = 0, replans = 0, missed_transitions = 0;
+  /// Sampled: the actual trajectory violates a safety conjunct of φ (continuous, closed) while
+  /// the supervisor never saw it (it did not report a violation).
+  bool unseen_safety_violation = false;
+  double seconds = 0;
+  std::string failure;              ///< why a property failed (empty when none did)
+  bool passed() const { return failure.empty(); }
+};
+
+/// Runs the case of `seed`; never throws for a bad draw (an internal error is a failure).
+CaseResult run_case(std::uint64_t seed, const CampaignOptions& options = {});
+
+/// The safety conjuncts of φ (top-level conjuncts that are syntactic safety formulas).
+std::vector<logic::Formula> safety_conjuncts(logic::Formula phi);
+
+/// CSV: one header line and one line per case (formulas quoted).
+std::string csv_header();
+std::string csv_row(const CaseResult& r);
+/// Reads rows written by csv_row back (for --merge); throws std::invalid_argument naming the
+/// line of a malformed row.
+std::vector<CaseResult> parse_csv(const std::string& text, const std::string& source);
+
+struct CampaignSummary {
+  std::size_t cases = 0, skipped = 0, failed = 0;
+  std::size_t event_driven = 0, sampled = 0;
+  std::size_t accepted = 0, supervisor_violated = 0;
+  std::size_t certified = 0, controllers = 0;
+  std::size_t discrete_satisfied = 0, continuous_entered = 0, continuous_closed = 0;
+  std::size_t agree = 0;
+  std::size_t closed_entered_differ = 0;  ///< the closed-set reading changed the verdict
+  std::size_t sampled_missed = 0;         ///< sampled cases with missed transitions
+  std::size_t unseen_safety_violations = 0;
+  std::size_t sampled_with_safety = 0;    ///< sampled cases whose φ has a safety conjunct
+  double min_robustness = 0, mean_seconds = 0;
+  std::vector<std::uint64_t> failed_seeds;
+};
+
+CampaignSummary summarize(const std::vector<CaseResult>& results);
+/// The summary as a Markdown table (the closing-note table).
+std::string summary_table(const CampaignSummary& s);
+
+/// The seeds [first, last) of shard k (1-based) of n over [seed0, seed0 + count): disjoint, and
+/// together the whole range. Throws std::invalid_argument unless 1 ≤ k ≤ n.
+std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t seed0, std::uint64_t count,
+                                                    std::size_t k, std::size_t n);
+
+}  // namespace tlmp::verify

@@ -1,0 +1,629 @@
+// Verification campaigns (issue 7, item 4): one case = a random world, a random satisfiable
+// formula over its regions and a random adversary, planned, executed in closed loop and checked
+// by the module's independent checkers. Random numbers are drawn from std::mt19937_64 by hand
+// (not through the implementation-defined standard distributions), so a seed gives the same
+// case on every platform.
+#include "tlmp/verify/campaign.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <iomanip>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tlmp/abstraction/triangulation.hpp"
+#include "tlmp/automata/translate.hpp"
+#include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/logic/parse.hpp"
+#include "tlmp/logic/print.hpp"
+#include "tlmp/logic/random.hpp"
+#include "tlmp/logic/semantics.hpp"
+#include "tlmp/planning/plan.hpp"
+#include "tlmp/verify/certificate.hpp"
+#include "tlmp/verify/continuous.hpp"
+#include "tlmp/verify/trajectory.hpp"
+
+namespace tlmp::verify {
+
+namespace {
+
+namespace ab = tlmp::abstraction;
+namespace au = tlmp::automata;
+namespace hy = tlmp::hybrid;
+namespace lo = tlmp::logic;
+namespace pl = tlmp::planning;
+
+using Clock = std::chrono::steady_clock;
+
+// ---- portable random numbers ----
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
+  return lo + (hi - lo) * u;
+}
+
+std::size_t uniform_index(std::mt19937_64& rng, std::size_t lo, std::size_t hi) {
+  return lo + static_cast<std::size_t>(rng() % (hi - lo + 1));
+}
+
+bool coin(std::mt19937_64& rng, double p) { return uniform(rng, 0, 1) < p; }
+
+// ---- random worlds ----
+
+/// A convex hole inscribed in a circle, away from the boundary and from the holes already
+/// placed (disjoint circles, with a margin), so that the free space stays connected.
+struct Disc {
+  ab::Point c;
+  double r = 0;
+};
+
+constexpr double kHoleMargin = 0.35;
+
+std::optional<Disc> place_hole(std::mt19937_64& rng, const RandomWorldOptions& o,
+                               const std::vector<Disc>& holes) {
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    const double r = uniform(rng, 0.4, 1.0);
+    const Disc d{{uniform(rng, r + kHoleMargin, o.width - r - kHoleMargin),
+                  uniform(rng, r + kHoleMargin, o.height - r - kHoleMargin)},
+                 r};
+    const bool clear = std::all_of(holes.begin(), holes.end(), [&](const Disc& h) {
+      return (h.c - d.c).norm() > h.r + d.r + kHoleMargin;
+    });
+    if (clear) return d;
+  }
+  return std::nullopt;
+}
+
+ab::Polygon convex_polygon_in(std::mt19937_64& rng, const Disc& d) {
+  const std::size_t k = uniform_index(rng, 3, 6);
+  std::vector<double> angle(k);
+  for (double& a : angle) a = uniform(rng, 0, 2 * std::numbers::pi);
+  std::sort(angle.begin(), angle.end());
+  ab::Polygon p;
+  for (double a : angle) p.push_back(d.c + d.r * ab::Point(std::cos(a), std::sin(a)));
+  return p;
+}
+
+ab::Polygon rectangle(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+/// A region box next to `other` (sharing part of one side, so the two closed regions touch)
+/// or overlapping it by a fraction.
+Box box_near(std::mt19937_64& rng, const Box& other, bool overlap) {
+  const double w = uniform(rng, 0.6, 1.6), h = uniform(rng, 0.6, 1.6);
+  const double shift_x = overlap ? (other.x1 - other.x0) * 0.5 : 0;
+  const double shift_y = overlap ? (other.y1 - other.y0) * 0.5 : 0;
+  switch (uniform_index(rng, 0, 3)) {
+    case 0:  // right
+      return {other.x1 - shift_x, other.y0, other.x1 - shift_x + w, other.y0 + h};
+    case 1:  // left
+      return {other.x0 - w + shift_x, other.y0, other.x0 + shift_x, other.y0 + h};
+    case 2:  // above
+      return {other.x0, other.y1 - shift_y, other.x0 + w, other.y1 - shift_y + h};
+    default:  // below
+      return {other.x0, other.y0 - h + shift_y, other.x0 + w, other.y0 + shift_y};
+  }
+}
+
+Box clamp_to(const Box& b, const RandomWorldOptions& o) {
+  return {std::max(b.x0, 0.0), std::max(b.y0, 0.0), std::min(b.x1, o.width),
+          std::min(b.y1, o.height)};
+}
+
+bool usable(const Box& b) { return b.x1 - b.x0 > 0.3 && b.y1 - b.y0 > 0.3; }
+
+std::vector<Box> random_region_boxes(std::mt19937_64& rng, const RandomWorldOptions& o) {
+  const std::size_t k = uniform_index(rng, o.min_regions, std::max(o.min_regions, o.max_regions));
+  std::vector<Box> boxes;
+  for (int attempt = 0; boxes.size() < k && attempt < 100; ++attempt) {
+    Box b;
+    if (!boxes.empty() && coin(rng, o.touching)) {
+      const Box& other = boxes[uniform_index(rng, 0, boxes.size() - 1)];
+      b = clamp_to(box_near(rng, other, coin(rng, 0.3)), o);
+    } else {
+      const double w = uniform(rng, 0.6, 1.8), h = uniform(rng, 0.6, 1.8);
+      const double x = uniform(rng, 0, o.width - w), y = uniform(rng, 0, o.height - h);
+      b = {x, y, x + w, y + h};
+    }
+    if (usable(b)) boxes.push_back(b);
+  }
+  return boxes;
+}
+
+/// The initial point: in the free space, outside every region — or, with probability
+/// `start_in_region`, inside one, so that formulas like `a U !a` start where they are decided
+/// by the leaving instant (the closed-set reading).
+std::optional<ab::Point> initial_point(std::mt19937_64& rng, const ab::Workspace& w,
+                                       const RandomWorldOptions& o) {
+  const bool want_region = coin(rng, o.start_in_region);
+  for (int attempt = 0; attempt < 2000; ++attempt) {
+    const ab::Point x(uniform(rng, 0.05, o.width - 0.05), uniform(rng, 0.05, o.height - 0.05));
+    if (!ab::free_space_contains(w, x)) continue;
+    bool in_region = false;
+    for (std::size_t r = 0; r < w.regions.size() && !in_region; ++r) {
+      in_region = ab::region_contains(w, r, x);
+    }
+    if (in_region == want_region) return x;
+  }
+  return std::nullopt;
+}
+
+std::optional<ab::Workspace> try_random_world(std::mt19937_64& rng, const RandomWorldOptions& o) {
+  ab::Workspace input;
+  input.name = "random";
+  input.boundary = rectangle(0, 0, o.width, o.height);
+  std::vector<Disc> discs;
+  const std::size_t holes = uniform_index(rng, 0, o.max_holes);
+  for (std::size_t i = 0; i < holes; ++i) {
+    if (auto d = place_hole(rng, o, discs)) {
+      discs.push_back(*d);
+      input.holes.push_back(convex_polygon_in(rng, *d));
+    }
+  }
+  const std::vector<Box> boxes = random_region_boxes(rng, o);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    ab::Region region;
+    region.name = "r" + std::to_string(i + 1);
+    region.polygon = rectangle(boxes[i].x0, boxes[i].y0, boxes[i].x1, boxes[i].y1);
+    input.regions.push_back(std::move(region));
+  }
+  input.mesh.max_area = o.max_area;
+  ab::Workspace w;
+  try {
+    w = ab::make_workspace(std::move(input), "random world");
+  } catch (const ab::WorldError&) {
+    return std::nullopt;  // e.g. a region wholly inside a hole: draw again
+  }
+  const auto x0 = initial_point(rng, w, o);
+  if (!x0) return std::nullopt;
+  w.initial = *x0;
+  return w;
+}
+
+// ---- formulas ----
+
+/// Patterns of the motion-planning literature (coverage, sequencing, recurrence, avoidance,
+/// reactive response), instantiated with random regions; half the draws, the other half
+/// randltl's random formulas, which are often trivial or unsatisfiable in the world.
+lo::Formula pattern_formula(std::mt19937_64& rng, const std::vector<std::string>& names) {
+  const auto pick = [&] { return lo::Formula::ap(names[uniform_index(rng, 0, names.size() - 1)]); };
+  const lo::Formula a = pick(), b = pick(), c = pick();
+  using F = lo::Formula;
+  switch (uniform_index(rng, 0, 9)) {
+    case 0: return F::And({F::F(a), F::F(b)});
+    case 1: return F::F(F::And({a, F::F(b)}));
+    case 2: return F::And({F::G(F::F(a)), F::G(F::F(b))});
+    case 3: return F::And({F::G(F::F(a)), F::G(F::Not(c))});
+    case 4: return F::U(F::Not(b), a);
+    case 5: return F::And({F::F(a), F::G(F::Not(c))});
+    case 6: return F::G(F::Implies(a, F::F(b)));
+    case 7: return F::And({F::F(F::G(a)), F::G(F::Not(b))});
+    case 8: return F::U(a, F::Not(a));
+    default: return F::And({F::F(a), F::F(b), F::F(c)});
+  }
+}
+
+/// Reach-avoid and recurrence-avoid tasks: a safety conjunct G !c the sampled supervisor may
+/// miss being violated between two samples.
+lo::Formula safety_pattern(std::mt19937_64& rng, const std::vector<std::string>& names) {
+  const auto pick = [&] { return lo::Formula::ap(names[uniform_index(rng, 0, names.size() - 1)]); };
+  const lo::Formula a = pick(), b = pick(), c = pick();
+  using F = lo::Formula;
+  switch (uniform_index(rng, 0, 2)) {
+    case 0: return F::And({F::F(a), F::G(F::Not(c))});
+    case 1: return F::And({F::G(F::F(a)), F::G(F::F(b)), F::G(F::Not(c))});
+    default: return F::And({F::F(a), F::F(b), F::G(F::Not(c))});
+  }
+}
+
+lo::Formula draw_formula(std::mt19937_64& rng, const std::vector<std::string>& names,
+                         const CampaignOptions& o, bool prefer_safety) {
+  if (prefer_safety && coin(rng, o.sampled_safety)) return safety_pattern(rng, names);
+  if (coin(rng, 0.5)) return pattern_formula(rng, names);
+  const std::size_t size = uniform_index(rng, o.formula_size_min,
+                                         std::max(o.formula_size_min, o.formula_size_max));
+  return lo::random_formula(rng, names, size, lo::OperatorWeights::ltl_without_next());
+}
+
+/// A world's task: the triangulation, the automaton and the planner (which borrows t).
+struct Task {
+  lo::Formula phi = lo::Formula::tt();
+  std::unique_ptr<au::Buchi> b;
+  std::unique_ptr<pl::Planner> planner;
+};
+
+/// A formula with a plan from x0, drawn up to `attempts` times; translation or product limits
+/// count as a failed draw.
+std::optional<Task> satisfiable_task(std::mt19937_64& rng, const ab::Triangulation& t,
+                                     const ab::Point& x0, const CampaignOptions& o,
+                                     bool prefer_safety, std::size_t& draws) {
+  for (draws = 1; draws <= o.formula_attempts; ++draws) {
+    const lo::Formula phi = draw_formula(rng, t.region_names(), o, prefer_safety);
+    if (phi.is_constant()) continue;
+    try {
+      Task task;
+      task.phi = phi;
+      task.b = std::make_unique<au::Buchi>(au::translate(phi, pl::translate_options_for(t, phi)));
+      task.planner = std::make_unique<pl::Planner>(t, *task.b, x0);
+      if (task.planner->plan().satisfiable) return task;
+    } catch (const std::exception&) {
+      // a limit: draw another formula
+    }
+  }
+  return std::nullopt;
+}
+
+// ---- checks ----
+
+/// The controllers the execution used: in event-driven mode every crossing was made by the
+/// exit controller of its triangle towards the next, and terminal controllers ran in every
+/// triangle where the robot halted or made a U-turn (a superset: the terminal controller of
+/// every triangle entered); in sampled mode crossings between samples may be made by a
+/// field acting outside its triangle, so the controllers are those of the initial plan.
+std::vector<ControllerUse> used_controllers(const ab::Triangulation& t, const pl::Plan& plan,
+                                            const hy::ExecutionResult& r, bool event_driven) {
+  std::vector<ControllerUse> uses = plan_controllers(t, plan);
+  const auto add = [&](ControllerUse u) {
+    if (std::find(uses.begin(), uses.end(), u) == uses.end()) uses.push_back(u);
+  };
+  if (event_driven) {
+    for (const hy::Transition& c : r.trajectory.transitions) {
+      if (!c.teleport) add({c.from, c.to});
+      add({c.to, std::nullopt});
+    }
+  }
+  return uses;
+}
+
+CertificateOptions certificate_options(const CampaignOptions& o, std::uint64_t seed) {
+  CertificateOptions c;
+  c.numerical = o.numerical_certificate;
+  c.interior_points = 2;
+  c.edge_points = 1;
+  c.seed = seed;
+  return c;
+}
+
+/// Sampled mode: a safety conjunct of φ violated by the actual trajectory (a region entered for
+/// a positive duration, the right-continuous reading) that the supervisor did not report.
+bool unseen_safety_violation(const ab::Workspace& w, lo::Formula phi, const TimedPath& path,
+                             const hy::ExecutionResult& r) {
+  if (r.violated) return false;
+  VerifyOptions options;
+  options.boundaries = BoundaryConvention::Entered;
+  options.robustness = false;
+  for (lo::Formula safety : safety_conjuncts(phi)) {
+    if (!verify_trajectory(w, safety, path, options).formula_holds) return true;
+  }
+  return false;
+}
+
+void fail(CaseResult& r, const std::string& why) {
+  if (!r.failure.empty()) r.failure += "; ";
+  r.failure += why;
+}
+
+/// The properties of a case that ran (the CaseResult comment lists them).
+void check_properties(CaseResult& r) {
+  if (!r.certified) fail(r, "a controller the execution used is not certified");
+  if (!r.discrete_continuous_agree) {
+    fail(r, std::string("discrete verdict ") + (r.discrete ? "true" : "false") +
+                " but continuous (right-continuous reading) " +
+                (r.continuous_entered ? "true" : "false"));
+  }
+  if (r.mode == CaseMode::EventDriven) {
+    if (!r.accepted) fail(r, "the event-driven run did not complete the task");
+    if (!r.discrete) fail(r, "the observed word does not satisfy the formula");
+    if (!r.continuous_entered) fail(r, "the trajectory does not satisfy the formula (continuous)");
+  }
+}
+
+void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions& o) {
+  std::optional<ab::Workspace> world;
+  for (int attempt = 0; attempt < 20 && !world; ++attempt) world = try_random_world(rng, o.world);
+  if (!world) throw std::runtime_error("no valid random world in 20 draws");
+  const ab::Workspace& w = *world;
+  r.regions = w.regions.size();
+  r.holes = w.holes.size();
+  const ab::Triangulation t = ab::triangulate(w, w.mesh);
+  r.triangles = t.num_triangles();
+
+  // Sampled cases favour tasks with a safety conjunct: what missed transitions can break.
+  std::optional<Task> task =
+      satisfiable_task(rng, t, *w.initial, o, r.mode == CaseMode::Sampled, r.formula_draws);
+  if (!task) {
+    r.skipped = true;
+    return;
+  }
+  r.formula = lo::to_string(task->phi);
+
+  hy::ExecutionOptions execution;
+  execution.mode = r.mode == CaseMode::Sampled ? hy::SupervisionMode::Sampled
+                                               : hy::SupervisionMode::EventDriven;
+  execution.sample_dt = o.sample_dt;
+  execution.max_time = 1e4;
+  execution.max_replans = 500;
+  hy::AdversaryOptions adversary;
+  adversary.teleports = uniform_index(rng, 0, o.max_teleports);
+  adversary.seed = r.seed;
+  r.teleports = adversary.teleports;
+  const hy::ExecutionResult run =
+      hy::run_closed_loop(t, *task->b, *task->planner, *w.initial, execution, adversary);
+  r.accepted = run.accepted;
+  r.supervisor_violated = run.violated;
+  r.crossings = run.crossings;
+  r.replans = run.trajectory.replans.size();
+  r.missed_transitions = run.missed_transitions;
+
+  const bool event_driven = r.mode == CaseMode::EventDriven;
+  const std::vector<ControllerUse> uses =
+      used_controllers(t, task->planner->plan(), run, event_driven);
+  const CertificateReport report = check_controllers(t, w, uses, certificate_options(o, r.seed));
+  r.controllers = uses.size();
+  r.certified = report.ok();
+
+  r.discrete = lo::evaluate(task->phi, run.observed_word);
+  const TimedPath path = timed_path(run.trajectory);
+  VerifyOptions closed;
+  const Verdict closed_verdict = verify_trajectory(w, task->phi, path, closed);
+  r.continuous_closed = closed_verdict.formula_holds;
+  r.robustness = closed_verdict.robustness.value_or(0);
+  VerifyOptions entered;
+  entered.boundaries = BoundaryConvention::Entered;
+  entered.robustness = false;
+  r.continuous_entered = verify_trajectory(w, task->phi, path, entered).formula_holds;
+  r.discrete_continuous_agree = r.discrete == r.continuous_entered;
+  if (!event_driven) r.unseen_safety_violation = unseen_safety_violation(w, task->phi, path, run);
+  check_properties(r);
+}
+
+// ---- CSV ----
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+/// Splits one CSV line (RFC 4180 quoting, no embedded newlines).
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        in_quotes = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  if (in_quotes) throw std::invalid_argument("unterminated quoted field");
+  return fields;
+}
+
+constexpr std::array<const char*, 23> kColumns = {
+    "seed",       "mode",         "formula",     "triangles",  "regions",
+    "holes",      "teleports",    "formula_draws", "skipped",  "accepted",
+    "supervisor_violated", "certified", "controllers", "discrete", "continuous_closed",
+    "continuous_entered", "agree", "robustness", "crossings",   "replans",
+    "missed_transitions", "unseen_safety_violation", "seconds"};
+// The failure message is the 24th column (last, so that commas inside it are quoted anyway).
+
+std::string number(double x) {
+  std::ostringstream out;
+  out << std::setprecision(17) << x;
+  return out.str();
+}
+
+}  // namespace
+
+ab::Workspace random_world(std::mt19937_64& rng, const RandomWorldOptions& options) {
+  if (!(options.width > 2 && options.height > 2)) {
+    throw std::invalid_argument("random_world: width and height must exceed 2");
+  }
+  if (options.min_regions == 0 || options.min_regions > options.max_regions) {
+    throw std::invalid_argument("random_world: need 1 <= min_regions <= max_regions");
+  }
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    if (auto w = try_random_world(rng, options)) return std::move(*w);
+  }
+  throw std::runtime_error("random_world: no valid world in 100 draws");
+}
+
+std::vector<lo::Formula> safety_conjuncts(lo::Formula phi) {
+  std::vector<lo::Formula> conjuncts;
+  if (phi.is(lo::Op::And)) {
+    for (lo::Formula f : phi.children()) conjuncts.push_back(f);
+  } else {
+    conjuncts.push_back(phi);
+  }
+  std::erase_if(conjuncts, [](lo::Formula f) { return !f.is_syntactic_safety() || f.is_boolean(); });
+  return conjuncts;
+}
+
+CaseResult run_case(std::uint64_t seed, const CampaignOptions& options) {
+  CaseResult r;
+  r.seed = seed;
+  r.mode = options.sampled_every != 0 && seed % options.sampled_every == 0 ? CaseMode::Sampled
+                                                                           : CaseMode::EventDriven;
+  const auto start = Clock::now();
+  std::mt19937_64 rng(seed);
+  try {
+    run_checked_case(r, rng, options);
+  } catch (const std::exception& e) {
+    fail(r, std::string("internal error: ") + e.what());
+  }
+  r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
+}
+
+std::string csv_header() {
+  std::string h;
+  for (const char* c : kColumns) h += std::string(c) + ",";
+  return h + "failure\n";
+}
+
+std::string csv_row(const CaseResult& r) {
+  const auto b = [](bool v) { return std::string(v ? "1" : "0"); };
+  std::ostringstream out;
+  out << r.seed << ',' << (r.mode == CaseMode::Sampled ? "sampled" : "event") << ','
+      << quoted(r.formula) << ',' << r.triangles << ',' << r.regions << ',' << r.holes << ','
+      << r.teleports << ',' << r.formula_draws << ',' << b(r.skipped) << ',' << b(r.accepted)
+      << ',' << b(r.supervisor_violated) << ',' << b(r.certified) << ',' << r.controllers << ','
+      << b(r.discrete) << ',' << b(r.continuous_closed) << ',' << b(r.continuous_entered) << ','
+      << b(r.discrete_continuous_agree) << ',' << number(r.robustness) << ',' << r.crossings
+      << ',' << r.replans << ',' << r.missed_transitions << ',' << b(r.unseen_safety_violation)
+      << ',' << number(r.seconds) << ',' << quoted(r.failure) << '\n';
+  return out.str();
+}
+
+std::vector<CaseResult> parse_csv(const std::string& text, const std::string& source) {
+  std::vector<CaseResult> results;
+  std::istringstream in(text);
+  std::string line;
+  for (std::size_t line_number = 1; std::getline(in, line); ++line_number) {
+    if (line.empty() || line.rfind("seed,", 0) == 0) continue;  // blank or a header
+    const std::string where = source + ":" + std::to_string(line_number) + ": ";
+    try {
+      const std::vector<std::string> f = split_csv(line);
+      if (f.size() != kColumns.size() + 1) {
+        throw std::invalid_argument("expected " + std::to_string(kColumns.size() + 1) +
+                                    " fields, got " + std::to_string(f.size()));
+      }
+      const auto u = [&](std::size_t i) { return static_cast<std::size_t>(std::stoull(f[i])); };
+      const auto flag = [&](std::size_t i) {
+        if (f[i] != "0" && f[i] != "1") throw std::invalid_argument("field " + std::string(kColumns[i]) + " is not 0 or 1");
+        return f[i] == "1";
+      };
+      CaseResult r;
+      r.seed = std::stoull(f[0]);
+      if (f[1] != "event" && f[1] != "sampled") throw std::invalid_argument("mode is not event or sampled");
+      r.mode = f[1] == "sampled" ? CaseMode::Sampled : CaseMode::EventDriven;
+      r.formula = f[2];
+      r.triangles = u(3), r.regions = u(4), r.holes = u(5), r.teleports = u(6);
+      r.formula_draws = u(7);
+      r.skipped = flag(8), r.accepted = flag(9), r.supervisor_violated = flag(10);
+      r.certified = flag(11);
+      r.controllers = u(12);
+      r.discrete = flag(13), r.continuous_closed = flag(14), r.continuous_entered = flag(15);
+      r.discrete_continuous_agree = flag(16);
+      r.robustness = std::stod(f[17]);
+      r.crossings = u(18), r.replans = u(19), r.missed_transitions = u(20);
+      r.unseen_safety_violation = flag(21);
+      r.seconds = std::stod(f[22]);
+      r.failure = f[23];
+      results.push_back(std::move(r));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where + e.what());
+    } catch (const std::out_of_range&) {
+      throw std::invalid_argument(where + "a number out of range");
+    }
+  }
+  return results;
+}
+
+CampaignSummary summarize(const std::vector<CaseResult>& results) {
+  CampaignSummary s;
+  s.min_robustness = std::numeric_limits<double>::infinity();
+  double seconds = 0;
+  for (const CaseResult& r : results) {
+    ++s.cases;
+    seconds += r.seconds;
+    if (!r.passed()) {
+      ++s.failed;
+      s.failed_seeds.push_back(r.seed);
+    }
+    if (r.skipped) {
+      ++s.skipped;
+      continue;
+    }
+    const bool sampled = r.mode == CaseMode::Sampled;
+    ++(sampled ? s.sampled : s.event_driven);
+    s.accepted += r.accepted;
+    s.supervisor_violated += r.supervisor_violated;
+    s.certified += r.certified;
+    s.controllers += r.controllers;
+    s.discrete_satisfied += r.discrete;
+    s.continuous_entered += r.continuous_entered;
+    s.continuous_closed += r.continuous_closed;
+    s.agree += r.discrete_continuous_agree;
+    s.closed_entered_differ += r.continuous_closed != r.continuous_entered;
+    if (sampled) {
+      s.sampled_missed += r.missed_transitions > 0;
+      s.unseen_safety_violations += r.unseen_safety_violation;
+      s.sampled_with_safety += !safety_conjuncts(lo::parse_formula_or_throw(r.formula)).empty();
+    }
+    if (!sampled && r.accepted) s.min_robustness = std::min(s.min_robustness, r.robustness);
+  }
+  if (s.min_robustness == std::numeric_limits<double>::infinity()) s.min_robustness = 0;
+  s.mean_seconds = s.cases ? seconds / static_cast<double>(s.cases) : 0;
+  return s;
+}
+
+std::string summary_table(const CampaignSummary& s) {
+  const std::size_t ran = s.cases - s.skipped;
+  std::ostringstream out;
+  out << "| quantity | value |\n|---|---|\n";
+  out << "| cases (seeds) | " << s.cases << " |\n";
+  out << "| skipped (no satisfiable formula drawn) | " << s.skipped << " |\n";
+  out << "| ran: event-driven / sampled | " << s.event_driven << " / " << s.sampled << " |\n";
+  out << "| **failed properties** | **" << s.failed << "** |\n";
+  out << "| accepted by the supervisor | " << s.accepted << " / " << ran << " |\n";
+  out << "| Remark 1 violations declared | " << s.supervisor_violated << " |\n";
+  out << "| controllers certified (cases) | " << s.certified << " / " << ran << " ("
+      << s.controllers << " controllers) |\n";
+  out << "| discrete verdict = continuous (right-continuous) | " << s.agree << " / " << ran << " |\n";
+  out << "| satisfied: discrete / continuous right-continuous / continuous closed | "
+      << s.discrete_satisfied << " / " << s.continuous_entered << " / " << s.continuous_closed
+      << " |\n";
+  out << "| closed-set reading changes the verdict | " << s.closed_entered_differ << " |\n";
+  out << "| sampled runs with missed transitions | " << s.sampled_missed << " / " << s.sampled
+      << " |\n";
+  out << "| sampled: unseen safety violations / runs with a safety conjunct | "
+      << s.unseen_safety_violations << " / " << s.sampled_with_safety << " |\n";
+  out << "| least robustness of an accepted event-driven run | " << number(s.min_robustness)
+      << " |\n";
+  out << "| mean seconds per case | " << number(s.mean_seconds) << " |\n";
+  return out.str();
+}
+
+std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t seed0, std::uint64_t count,
+                                                    std::size_t k, std::size_t n) {
+  if (n == 0 || k == 0 || k > n) {
+    throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(n) +
+                                ": expected 1 <= K <= N");
+  }
+  if (n > (std::size_t{1} << 31)) throw std::invalid_argument("shard count N above 2^31");
+  // Shard k gets the seeds ⌊(k−1)·count/n⌋ … ⌊k·count/n⌋ − 1 (offset by seed0): disjoint, and
+  // their sizes differ by at most one. ⌊i·count/n⌋ = i·⌊count/n⌋ + ⌊i·(count mod n)/n⌋, whose
+  // products stay below 2^64 for N ≤ 2^31.
+  const std::uint64_t quotient = count / n, remainder = count % n;
+  const auto cut = [&](std::uint64_t i) { return i * quotient + i * remainder / n; };
+  return {seed0 + cut(k - 1), seed0 + cut(k)};
+}
+
+}  // namespace tlmp::verify
