@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
     return report_error(e.what());
   } catch (const std::bad_alloc&) {
     return report_error("out of memory");
+  } catch (const std::exception& e) {
+    // A failure no command anticipated (a library's assertion, a solver): a message and
+    // status 2, never an abort.
+    return report_error(std::string("internal error: ") + e.what());
   }
   return status;
 }

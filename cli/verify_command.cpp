@@ -134,6 +134,7 @@ json verdict_json(const VerifyArgs& args, const Task& task, const ve::Verdict& v
           {"formula", logic::to_string(task.phi)},
           {"trajectory", args.trajectory},
           {"samples", task.path.points.size()},
+          {"cycle_from", optional_number(task.path.cycle_from)},
           {"boundaries", args.boundaries},
           {"satisfied", v.satisfied},
           {"formula_holds", v.formula_holds},
@@ -156,7 +157,9 @@ void print_verdict(const VerifyArgs& args, const Task& task, const ve::Verdict& 
             << (task.options.boundaries == ve::BoundaryConvention::Closed ? " (regions are closed sets)"
                                                                           : " (each instant reads the region entered)")
             << '\n'
-            << "signal:       " << v.pieces << " pieces\n"
+            << "signal:       " << v.pieces << " pieces"
+            << (task.path.cycle_from ? ", periodic from t = " + number_text(*task.path.cycle_from) : std::string())
+            << '\n'
             << "verdict:      " << (v.satisfied ? "satisfied" : "violated") << '\n';
   if (v.failure) {
     const ve::Failure& f = *v.failure;

@@ -456,7 +456,19 @@ void refine(Cdt& cdt, const MeshOptions& options) {
   MeshCriteria criteria(sine * sine, options.max_edge.value_or(0), options.max_area.value_or(0));
   // The domain is given by our marks (domain_specified = true): without them Mesh_2 would
   // treat every region boundary as a wall and leave out the regions nested inside others.
-  CGAL::refine_Delaunay_mesh_2(cdt, criteria, /*domain_specified=*/true);
+  try {
+    CGAL::refine_Delaunay_mesh_2(cdt, criteria, /*domain_specified=*/true);
+  } catch (const CGAL::Failure_exception& e) {
+    // Seen on random worlds whose region and hole edges cross or overlap near one another:
+    // the crossing points, rounded to doubles, leave constraints that Mesh_2's edge splitting
+    // cannot handle (an assertion of Refine_edges.h). The unrefined triangulation of the same
+    // world is fine; refinement on it is not, with any criteria.
+    throw TriangulationError(
+        "mesh refinement failed (CGAL: " + e.expression() + " in " + e.filename() + ":" +
+        std::to_string(e.line_number()) +
+        "): region or hole edges cross or overlap too close to one another for refinement with "
+        "rounded crossing points; triangulate without mesh options, or move those edges apart");
+  }
 }
 
 // ---- conversion to the value type ----
@@ -628,7 +640,15 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
     cgal_seconds += seconds_since(cgal_start);
   }
 
-  Triangulation result = convert(cdt, w, regions, tolerance);
+  Triangulation result = [&] {
+    try {
+      return convert(cdt, w, regions, tolerance);
+    } catch (const std::invalid_argument& e) {
+      // A refined triangle flat in doubles (its vertices rounded onto a line).
+      throw TriangulationError(std::string("the triangulation has a degenerate triangle (") + e.what() +
+                               "): constraint crossings too close to one another; try other mesh options");
+    }
+  }();
   if (auto violation = first_violation(result, regions, region_names(w), tolerance)) {
     throw TriangulationError(*violation);
   }

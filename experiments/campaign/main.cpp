@@ -17,12 +17,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/verify/campaign.hpp"
 
 namespace {
@@ -40,6 +42,7 @@ constexpr std::string_view kUsage = R"(usage: campaign [options]
   --no-numerical     skip the SUNDIALS confirmation of the controllers
   --quiet            no progress bar
   --merge FILES...   read the CSV files of shards and print their combined summary
+  --dump-world SEED  print the world of that seed's case as a world file (to replay it)
   --help             this text
 )";
 
@@ -50,6 +53,7 @@ struct Options {
   std::string csv;
   bool quiet = false;
   std::vector<std::string> merge;
+  std::optional<std::uint64_t> dump_world;
   ve::CampaignOptions campaign;
 };
 
@@ -122,6 +126,8 @@ Options parse_options(int argc, char** argv) {
       o.campaign.numerical_certificate = false;
     } else if (arg == "--quiet") {
       o.quiet = true;
+    } else if (arg == "--dump-world") {
+      o.dump_world = parse_whole<std::uint64_t>(arg, value());
     } else if (arg == "--merge") {
       while (i + 1 < argc) o.merge.emplace_back(argv[++i]);
       if (o.merge.empty()) usage_error("--merge needs at least one CSV file");
@@ -189,6 +195,10 @@ int merge(const Options& o) {
 int main(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
   if (!o.merge.empty()) return merge(o);
+  if (o.dump_world) {
+    std::cout << tlmp::abstraction::world_to_json(ve::case_world(*o.dump_world, o.campaign));
+    return 0;
+  }
 
   const auto [first, last] = ve::shard_range(o.seed0, o.cases, o.shard, o.shards);
   std::ofstream csv;

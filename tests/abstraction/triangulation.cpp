@@ -795,3 +795,14 @@ TEST_CASE("observation_violation finds a mislabelled triangle and passes triangu
   REQUIRE(mismatch);
   CHECK_THAT(*mismatch, Catch::Matchers::Contains("4 regions, the workspace 3"));
 }
+
+TEST_CASE("a world whose mesh refinement fails in CGAL is a TriangulationError, not an abort") {
+  // Campaign seed 338 (experiments/campaign --dump-world 338): overlapping regions r1, r2 that
+  // cross a hole, with max_area 1.5. CGAL's Mesh_2 asserts in Refine_edges.h; the unrefined
+  // triangulation of the same world is fine.
+  const std::string text = R"json({"boundary": [[0.0, 0.0], [10.0, 0.0], [10.0, 8.0], [0.0, 8.0]], "holes": [[[7.481284152327958, 6.666116382684488], [6.199839944225172, 6.006806877715822], [7.395474287984651, 5.370365295556815], [7.766669313372775, 5.907910761939904]], [[2.980736830008874, 2.5276343942834427], [2.2622163530383808, 1.7352175414415956], [3.3109870558461627, 1.445546812686891], [3.497735905592162, 1.7979102104572615]]], "initial": [2.676319296067173, 0.38834181861577033], "mesh": {"max_area": 1.5}, "name": "random", "regions": [{"name": "r1", "polygon": [[6.930771748043132, 5.4506078938748646], [7.68770096556246, 5.4506078938748646], [7.68770096556246, 6.47012323723294], [6.930771748043132, 6.47012323723294]]}, {"name": "r2", "polygon": [[7.309236356802796, 5.4506078938748646], [8.612461735400462, 5.4506078938748646], [8.612461735400462, 6.693656740994128], [7.309236356802796, 6.693656740994128]]}, {"name": "r3", "polygon": [[4.4484440035300885, 3.267107593693189], [5.479809364332801, 3.267107593693189], [5.479809364332801, 4.704662541691739], [4.4484440035300885, 4.704662541691739]]}, {"name": "r4", "polygon": [[4.2173819635377745, 2.408540669824556], [5.938526195984099, 2.408540669824556], [5.938526195984099, 3.81612547556863], [4.2173819635377745, 3.81612547556863]]}]})json";
+  const Workspace w = parse_world(text, "seed338");
+  CHECK_THROWS_AS(triangulate(w, w.mesh), TriangulationError);
+  CHECK_THROWS_WITH(triangulate(w, w.mesh), Catch::Contains("mesh refinement failed"));
+  CHECK(triangulate(w, MeshOptions{}).num_triangles() > 0);
+}

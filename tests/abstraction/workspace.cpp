@@ -1022,3 +1022,21 @@ TEST_CASE("property: worlds built with and without Boolean operations agree") {
     }
   });
 }
+
+TEST_CASE("world_to_json writes a world that reads back to the same workspace") {
+  const Workspace w = load_world(kWorldsDir / "office.json");
+  const Workspace back = parse_world(world_to_json(w), "written");
+  CHECK(back.name == w.name);
+  CHECK(back.boundary == w.boundary);
+  CHECK(back.holes == w.holes);
+  REQUIRE(back.regions.size() == w.regions.size());
+  for (std::size_t i = 0; i < w.regions.size(); ++i) {
+    CHECK(back.regions[i].name == w.regions[i].name);
+    CHECK(back.regions[i].polygon == w.regions[i].polygon);
+    CHECK(back.regions[i].halfplanes.size() == w.regions[i].halfplanes.size());
+  }
+  CHECK(back.initial == w.initial);
+  CHECK(back.mesh.max_area == w.mesh.max_area);
+  CHECK(back.mesh.min_angle == w.mesh.min_angle);
+  CHECK(world_to_json(back) == world_to_json(w));
+}

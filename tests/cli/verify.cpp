@@ -234,3 +234,29 @@ TEST_CASE("bad input exits 2 with tlmp: error") {
     CHECK(r.out.empty());
   }
 }
+
+TEST_CASE("a recurrence run is read as periodic from its last lap (cycle_from)") {
+  const std::string out = (scratch_dir() / "example1-laps.json").string();
+  const Run sim = tlmp({"simulate", example1(), "G F area1 & G F area2", "--laps", "2", "--out", out});
+  INFO(sim.err);
+  REQUIRE(sim.status == 0);
+  const json traj = json::parse(slurp(out));
+  REQUIRE(traj.contains("cycle_from"));
+  const json holds = verify_json({example1(), "G F area1 & G F area2", out}, 0);
+  CHECK(holds["cycle_from"] == traj["cycle_from"]);
+  CHECK(holds["satisfied"] == true);
+  // Held at its final point instead, the same path visits area1 and area2 only finitely often.
+  json held = traj;
+  held.erase("cycle_from");
+  const std::string held_file = write_file("example1-held.json", held.dump()).string();
+  const json fails = verify_json({example1(), "G F area1 & G F area2", held_file}, 1);
+  CHECK(fails["cycle_from"].is_null());
+  // The lap leaves area1, so F G area1 fails on the periodic reading.
+  verify_json({example1(), "F G area1", out}, 1);
+  // A cycle_from outside [first, last) is bad input.
+  json bad = traj;
+  bad["cycle_from"] = 1e9;
+  const Run r = tlmp({"verify", example1(), "G F area1", write_file("bad-cycle.json", bad.dump()).string()});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("cycle_from"));
+}

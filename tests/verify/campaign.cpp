@@ -81,6 +81,8 @@ TEST_CASE("CSV rows read back to the same results") {
     r.robustness = *rc::gen::element(-0.125, 0.0, 1.0 / 3.0, 1e-300);
     r.seconds = *rc::gen::element(0.0, 0.1, 12.5);
     r.failure = *rc::gen::element<std::string>("", "a, \"b\"; c");
+    r.untriangulable = *rc::gen::arbitrary<bool>();
+    r.failure_note = *rc::gen::element<std::string>("", "mesh refinement failed (CGAL: n == zone.fh)");
     const std::vector<ve::CaseResult> back = ve::parse_csv(ve::csv_header() + ve::csv_row(r), "x.csv");
     RC_ASSERT(back.size() == 1u);
     const ve::CaseResult& b = back[0];
@@ -95,6 +97,8 @@ TEST_CASE("CSV rows read back to the same results") {
     RC_ASSERT(b.robustness == r.robustness);
     RC_ASSERT(b.seconds == r.seconds);
     RC_ASSERT(b.failure == r.failure);
+    RC_ASSERT(b.untriangulable == r.untriangulable);
+    RC_ASSERT(b.failure_note == r.failure_note);
   });
 }
 
@@ -106,7 +110,7 @@ TEST_CASE("malformed CSV rows are rejected with their line") {
   std::vector<std::string> fields;
   std::stringstream row(good.substr(0, good.size() - 1));
   for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-  REQUIRE(fields.size() == 24);
+  REQUIRE(fields.size() == 26);
   fields[8] = "7";
   std::string bad_flag;
   for (const std::string& field : fields) bad_flag += (bad_flag.empty() ? "" : ",") + field;
@@ -126,8 +130,12 @@ TEST_CASE("summaries count what the rows say") {
   c.seed = 3, c.skipped = true;
   ve::CaseResult d = a;
   d.seed = 4, d.failure = "x", d.robustness = -1;
-  const ve::CampaignSummary s = ve::summarize({a, b, c, d});
-  CHECK(s.cases == 4);
+  ve::CaseResult e;
+  e.seed = 5, e.untriangulable = true, e.failure_note = "mesh refinement failed";
+  const ve::CampaignSummary s = ve::summarize({a, b, c, d, e});
+  CHECK(s.cases == 5);
+  CHECK(s.untriangulable == 1);
+  CHECK(s.untriangulable_seeds == std::vector<std::uint64_t>{5});
   CHECK(s.skipped == 1);
   CHECK(s.failed == 1);
   CHECK(s.failed_seeds == std::vector<std::uint64_t>{4});
@@ -141,6 +149,7 @@ TEST_CASE("summaries count what the rows say") {
   const std::string table = ve::summary_table(s);
   CHECK_THAT(table, Catch::Contains("| **failed properties** | **1** |"));
   CHECK_THAT(table, Catch::Contains("| ran: event-driven / sampled | 2 / 1 |"));
+  CHECK_THAT(table, Catch::Contains("(TriangulationError) | 1 (seeds 5) |"));
 }
 
 TEST_CASE("safety conjuncts are the top-level syntactic safety conjuncts") {

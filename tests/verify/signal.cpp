@@ -541,3 +541,31 @@ TEST_CASE("a long simulated-like path: ten thousand samples across the regions")
     CHECK(a.pieces[i].begin == Approx(b.pieces[i].begin).margin(1e-9));
   }
 }
+
+TEST_CASE("a periodic path: the cycle starts at an instant of its own and the last point is never reached") {
+  const Workspace w = room({{"a", kA}});
+  // Out of a and back in along y = 3: 0 → (3, 3) in a at t = 3 … (0, 3) at t = 6, repeating
+  // from t = 1 (x = 1, inside a segment): the last point (0, 3) is a left limit.
+  TimedPath p = path({{0, {0, 3}}, {3, {3, 3}}, {6, {0, 3}}});
+  p.cycle_from = 1;
+  const ObservationSignal s = observation_signal(w, p);
+  REQUIRE(s.cycle_start);
+  CHECK(*s.cycle_start == 2);
+  check_signal(s, {at(0, {}), during(0, 1, {}), at(1, {}), during(1, 2, {}), at(2, {"a"}), during(2, 4, {"a"}),
+                   at(4, {"a"}), during(4, 6, {})});
+  // From a sample's time: the instant at t = 3 starts the cycle, although the labels around it
+  // are the same (it is kept, not merged).
+  p.cycle_from = 3;
+  const ObservationSignal at_sample = observation_signal(w, p);
+  REQUIRE(at_sample.cycle_start);
+  CHECK(at_sample.pieces[*at_sample.cycle_start].begin == 3);
+  CHECK(at_sample.pieces[*at_sample.cycle_start].instant);
+  CHECK(at_sample.pieces.back().end == 6);
+  // The right-continuous reading keeps the cycle's start.
+  const ObservationSignal rc = right_continuous(at_sample);
+  REQUIRE(rc.cycle_start);
+  CHECK(rc.pieces[*rc.cycle_start].begin == 3);
+  // cycle_from must lie in [first, last).
+  p.cycle_from = 6;
+  CHECK_THROWS_AS(observation_signal(w, p), std::invalid_argument);
+}

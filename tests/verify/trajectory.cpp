@@ -155,3 +155,14 @@ TEST_CASE("timed_path keeps every sample of a simulated trajectory, jumps includ
     CHECK(p.points[i].x == t.samples[i].x);
   }
 }
+
+TEST_CASE("cycle_from: a periodic run from that time, within [first, last)") {
+  const TimedPath p = parse_trajectory(R"({"samples": [[0, 1, 2], [1, 2, 2], [3, 2, 5]], "cycle_from": 1})", "run.json");
+  REQUIRE(p.cycle_from);
+  CHECK(*p.cycle_from == 1);
+  CHECK_FALSE(parse_trajectory(R"({"samples": [[0, 1, 2]]})", "run.json").cycle_from);
+  CHECK(error_of(R"({"samples": [[0, 1, 2], [1, 2, 2]], "cycle_from": 1})") ==
+        "run.json: cycle_from: 1 is not in [0, 1), the first and the last sample's times");
+  CHECK(error_of(R"({"samples": [[0, 1, 2], [1, 2, 2]], "cycle_from": "x"})") ==
+        "run.json: cycle_from: expected a number (a time), got a string");
+}

@@ -311,9 +311,17 @@ bool unseen_safety_violation(const ab::Workspace& w, lo::Formula phi, const Time
   return false;
 }
 
+/// A message on one line (a CSV field; CGAL's messages span several).
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '\n' || c == '\r' ? ' ' : c;
+  return out;
+}
+
+/// Records why a property failed.
 void fail(CaseResult& r, const std::string& why) {
   if (!r.failure.empty()) r.failure += "; ";
-  r.failure += why;
+  r.failure += one_line(why);
 }
 
 /// The properties of a case that ran (the CaseResult comment lists them).
@@ -331,14 +339,26 @@ void check_properties(CaseResult& r) {
   }
 }
 
-void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions& o) {
+ab::Workspace draw_case_world(std::mt19937_64& rng, const CampaignOptions& o) {
   std::optional<ab::Workspace> world;
   for (int attempt = 0; attempt < 20 && !world; ++attempt) world = try_random_world(rng, o.world);
   if (!world) throw std::runtime_error("no valid random world in 20 draws");
-  const ab::Workspace& w = *world;
+  return std::move(*world);
+}
+
+void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions& o) {
+  const ab::Workspace w = draw_case_world(rng, o);
   r.regions = w.regions.size();
   r.holes = w.holes.size();
-  const ab::Triangulation t = ab::triangulate(w, w.mesh);
+  std::optional<ab::Triangulation> triangulation;
+  try {
+    triangulation.emplace(ab::triangulate(w, w.mesh));
+  } catch (const ab::TriangulationError& e) {
+    r.untriangulable = true;
+    r.failure_note = one_line(e.what());
+    return;
+  }
+  const ab::Triangulation& t = *triangulation;
   r.triangles = t.num_triangles();
 
   // Sampled cases favour tasks with a safety conjunct: what missed transitions can break.
@@ -431,7 +451,7 @@ constexpr std::array<const char*, 23> kColumns = {
     "supervisor_violated", "certified", "controllers", "discrete", "continuous_closed",
     "continuous_entered", "agree", "robustness", "crossings",   "replans",
     "missed_transitions", "unseen_safety_violation", "seconds"};
-// The failure message is the 24th column (last, so that commas inside it are quoted anyway).
+// Then the columns untriangulable and failure_note, and the failure message (last).
 
 std::string number(double x) {
   std::ostringstream out;
@@ -481,10 +501,15 @@ CaseResult run_case(std::uint64_t seed, const CampaignOptions& options) {
   return r;
 }
 
+ab::Workspace case_world(std::uint64_t seed, const CampaignOptions& options) {
+  std::mt19937_64 rng(seed);
+  return draw_case_world(rng, options);
+}
+
 std::string csv_header() {
   std::string h;
   for (const char* c : kColumns) h += std::string(c) + ",";
-  return h + "failure\n";
+  return h + "untriangulable,failure_note,failure\n";
 }
 
 std::string csv_row(const CaseResult& r) {
@@ -497,7 +522,8 @@ std::string csv_row(const CaseResult& r) {
       << b(r.discrete) << ',' << b(r.continuous_closed) << ',' << b(r.continuous_entered) << ','
       << b(r.discrete_continuous_agree) << ',' << number(r.robustness) << ',' << r.crossings
       << ',' << r.replans << ',' << r.missed_transitions << ',' << b(r.unseen_safety_violation)
-      << ',' << number(r.seconds) << ',' << quoted(r.failure) << '\n';
+      << ',' << number(r.seconds) << ',' << b(r.untriangulable) << ',' << quoted(r.failure_note)
+      << ',' << quoted(r.failure) << '\n';
   return out.str();
 }
 
@@ -510,13 +536,15 @@ std::vector<CaseResult> parse_csv(const std::string& text, const std::string& so
     const std::string where = source + ":" + std::to_string(line_number) + ": ";
     try {
       const std::vector<std::string> f = split_csv(line);
-      if (f.size() != kColumns.size() + 1) {
-        throw std::invalid_argument("expected " + std::to_string(kColumns.size() + 1) +
+      if (f.size() != kColumns.size() + 3) {
+        throw std::invalid_argument("expected " + std::to_string(kColumns.size() + 3) +
                                     " fields, got " + std::to_string(f.size()));
       }
       const auto u = [&](std::size_t i) { return static_cast<std::size_t>(std::stoull(f[i])); };
       const auto flag = [&](std::size_t i) {
-        if (f[i] != "0" && f[i] != "1") throw std::invalid_argument("field " + std::string(kColumns[i]) + " is not 0 or 1");
+        if (f[i] != "0" && f[i] != "1") {
+          throw std::invalid_argument("field " + std::to_string(i + 1) + " is not 0 or 1");
+        }
         return f[i] == "1";
       };
       CaseResult r;
@@ -535,7 +563,9 @@ std::vector<CaseResult> parse_csv(const std::string& text, const std::string& so
       r.crossings = u(18), r.replans = u(19), r.missed_transitions = u(20);
       r.unseen_safety_violation = flag(21);
       r.seconds = std::stod(f[22]);
-      r.failure = f[23];
+      r.untriangulable = flag(23);
+      r.failure_note = f[24];
+      r.failure = f[25];
       results.push_back(std::move(r));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + e.what());
@@ -556,6 +586,11 @@ CampaignSummary summarize(const std::vector<CaseResult>& results) {
     if (!r.passed()) {
       ++s.failed;
       s.failed_seeds.push_back(r.seed);
+    }
+    if (r.untriangulable) {
+      ++s.untriangulable;
+      s.untriangulable_seeds.push_back(r.seed);
+      continue;
     }
     if (r.skipped) {
       ++s.skipped;
@@ -585,11 +620,18 @@ CampaignSummary summarize(const std::vector<CaseResult>& results) {
 }
 
 std::string summary_table(const CampaignSummary& s) {
-  const std::size_t ran = s.cases - s.skipped;
+  const std::size_t ran = s.cases - s.skipped - s.untriangulable;
   std::ostringstream out;
   out << "| quantity | value |\n|---|---|\n";
   out << "| cases (seeds) | " << s.cases << " |\n";
   out << "| skipped (no satisfiable formula drawn) | " << s.skipped << " |\n";
+  out << "| worlds tlmp cannot triangulate (TriangulationError) | " << s.untriangulable;
+  if (!s.untriangulable_seeds.empty()) {
+    out << " (seeds";
+    for (std::size_t i = 0; i < s.untriangulable_seeds.size() && i < 10; ++i) out << ' ' << s.untriangulable_seeds[i];
+    out << (s.untriangulable_seeds.size() > 10 ? " …)" : ")");
+  }
+  out << " |\n";
   out << "| ran: event-driven / sampled | " << s.event_driven << " / " << s.sampled << " |\n";
   out << "| **failed properties** | **" << s.failed << "** |\n";
   out << "| accepted by the supervisor | " << s.accepted << " / " << ran << " |\n";

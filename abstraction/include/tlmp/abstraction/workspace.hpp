@@ -96,6 +96,11 @@ Workspace load_world(const std::filesystem::path& file);
 /// it in messages, whose field paths are those of the world file (docs/worlds.md).
 Workspace make_workspace(Workspace input, std::string_view source = "workspace");
 
+/// The workspace as a world file (docs/worlds.md) that parse_world reads back to the same
+/// workspace: name, boundary, holes, regions (polygon, or half-planes when given so), initial
+/// point and mesh options, doubles in their shortest round-trip form.
+std::string world_to_json(const Workspace& w);
+
 /// The area of the free space.
 double free_space_area(const Workspace& w);
 

@@ -67,6 +67,11 @@ struct CaseResult {
   std::size_t triangles = 0, regions = 0, holes = 0, teleports = 0;
   std::size_t formula_draws = 0;    ///< formulas drawn until a satisfiable one
   bool skipped = false;             ///< no satisfiable formula within formula_attempts
+  /// The world could not be triangulated (abstraction::TriangulationError, a known limit of
+  /// mesh refinement with nearly coincident constraint crossings): nothing else ran. Counted
+  /// apart, not as a failed property of the checkers; the message is in `failure_note`.
+  bool untriangulable = false;
+  std::string failure_note;
   bool accepted = false;            ///< the supervisor completed the task
   bool supervisor_violated = false; ///< Remark 1 fired
   bool certified = false;           ///< every controller the execution used is certified
@@ -88,6 +93,10 @@ struct CaseResult {
 /// Runs the case of `seed`; never throws for a bad draw (an internal error is a failure).
 CaseResult run_case(std::uint64_t seed, const CampaignOptions& options = {});
 
+/// The world of the case of `seed` (the first draw of run_case), to replay a failing case with
+/// the tlmp commands (abstraction::world_to_json).
+abstraction::Workspace case_world(std::uint64_t seed, const CampaignOptions& options = {});
+
 /// The safety conjuncts of φ (top-level conjuncts that are syntactic safety formulas).
 std::vector<logic::Formula> safety_conjuncts(logic::Formula phi);
 
@@ -99,7 +108,8 @@ std::string csv_row(const CaseResult& r);
 std::vector<CaseResult> parse_csv(const std::string& text, const std::string& source);
 
 struct CampaignSummary {
-  std::size_t cases = 0, skipped = 0, failed = 0;
+  std::size_t cases = 0, skipped = 0, failed = 0, untriangulable = 0;
+  std::vector<std::uint64_t> untriangulable_seeds;
   std::size_t event_driven = 0, sampled = 0;
   std::size_t accepted = 0, supervisor_violated = 0;
   std::size_t certified = 0, controllers = 0;
