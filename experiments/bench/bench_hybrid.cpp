@@ -1,12 +1,18 @@
 // Hybrid-module benchmark (issue 6, item 9): simulated crossings per second of the closed loop,
 // and replanning latency through the feedback policy against a fresh search, on the paper's
-// Example 1 world and on the same world refined to about 10^5 triangles. Prints Markdown tables.
-//   bench_hybrid [--world PATH] [--triangles N] [--replans K]
+// Example 1 world and on the same world refined to about 10^5 triangles. Prints Markdown tables;
+// --csv also writes one CSV row per world for experiments/run-all and plot.
+//   bench_hybrid [--world PATH] [--triangles N] [--replans K] [--quick] [--csv FILE]
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tlmp/abstraction/triangulation.hpp"
@@ -16,12 +22,17 @@
 #include "tlmp/logic/parse.hpp"
 #include "tlmp/planning/plan.hpp"
 
+#include "csv.hpp"
+
 namespace {
 
 namespace ab = tlmp::abstraction;
 namespace hy = tlmp::hybrid;
 namespace pl = tlmp::planning;
 using Clock = std::chrono::steady_clock;
+using tlmp::bench::csv_number;
+using tlmp::bench::csv_text;
+using tlmp::bench::CsvFile;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -32,14 +43,38 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+constexpr std::string_view kUsage = R"(usage: bench_hybrid [options]
+  --world PATH     the world (default: experiments/worlds/example1.json)
+  --triangles N    triangles of the refined world (default 100000)
+  --replans K      random points probed for replanning (default 200)
+  --quick          CI smoke run (a few seconds): --triangles 10000 --replans 50 unless given
+  --csv FILE       also write one CSV row per world: world,triangles,crossings_per_second,
+                   next_step_ns,replan_policy_ms,replan_fresh_ms
+  --help           this text
+)";
+
+constexpr std::size_t kQuickTriangles = 10'000;
+constexpr std::size_t kQuickReplans = 50;
+
 struct Options {
   std::string world = TLMP_WORLDS_DIR "/example1.json";
   std::size_t triangles = 100'000;
   std::size_t replans = 200;
+  std::optional<std::string> csv;
 };
+
+std::size_t parse_count(const std::string& flag, const std::string& text) {
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value == 0)
+    throw std::invalid_argument(flag + ": not a positive integer: " + text);
+  return value;
+}
 
 Options parse_options(int argc, char** argv) {
   Options o;
+  bool quick = false;
+  std::optional<std::size_t> triangles, replans;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -47,12 +82,25 @@ Options parse_options(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--world") o.world = value();
-    else if (arg == "--triangles") o.triangles = std::stoul(value());
-    else if (arg == "--replans") o.replans = std::stoul(value());
-    else throw std::invalid_argument("unknown option " + arg + " (options: --world P --triangles N --replans K)");
+    else if (arg == "--triangles") triangles = parse_count(arg, value());
+    else if (arg == "--replans") replans = parse_count(arg, value());
+    else if (arg == "--quick") quick = true;
+    else if (arg == "--csv") o.csv = value();
+    else if (arg == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else throw std::invalid_argument("unknown option " + arg + " (see --help)");
   }
+  o.triangles = triangles.value_or(quick ? kQuickTriangles : o.triangles);
+  o.replans = replans.value_or(quick ? kQuickReplans : o.replans);
   return o;
 }
+
+// ---------------------------------------------------------------------------------------------
+// The --csv file: tidy data for experiments/run-all and plot.
+
+/// The median as a CSV cell: empty (a missing value) when there are no samples.
+std::string csv_median(const std::vector<double>& v) { return v.empty() ? "" : csv_number(median(v)); }
 
 /// Points uniform by area over the triangulation (for replanning probes).
 std::vector<ab::Point> random_points(const ab::Triangulation& t, std::size_t n, std::mt19937_64& rng) {
@@ -72,7 +120,7 @@ std::vector<ab::Point> random_points(const ab::Triangulation& t, std::size_t n, 
 }
 
 void run_world(const std::string& name, const ab::Workspace& w, const ab::MeshOptions& mesh,
-               const std::string& formula, std::size_t replans) {
+               const std::string& formula, std::size_t replans, CsvFile* csv) {
   const ab::Triangulation t = ab::triangulate(w, mesh);
   const auto phi = tlmp::logic::parse_formula_or_throw(formula);
   const auto b = tlmp::automata::translate(phi, pl::translate_options_for(t, phi));
@@ -126,6 +174,11 @@ void run_world(const std::string& name, const ab::Workspace& w, const ab::MeshOp
             << crossings << " | " << (seconds > 0 ? crossings / seconds : 0) << " | "
             << median(lookup_ns) << " | " << median(policy_ms) << " | " << median(fresh_ms)
             << " |\n";
+  if (csv != nullptr) {
+    const std::string per_second = seconds > 0 ? csv_number(static_cast<double>(crossings) / seconds) : "";
+    csv->row({csv_text(name), std::to_string(t.num_triangles()), per_second, csv_median(lookup_ns),
+              csv_median(policy_ms), csv_median(fresh_ms)});
+  }
 }
 
 }  // namespace
@@ -133,6 +186,8 @@ void run_world(const std::string& name, const ab::Workspace& w, const ab::MeshOp
 int main(int argc, char** argv) {
   try {
     const Options o = parse_options(argc, argv);
+    std::optional<CsvFile> csv = tlmp::bench::open_csv(
+        o.csv, {"world", "triangles", "crossings_per_second", "next_step_ns", "replan_policy_ms", "replan_fresh_ms"});
     const ab::Workspace w = ab::load_world(o.world);
     if (!w.initial) throw std::invalid_argument(o.world + ": the world has no initial point");
     const std::string formula = "F area1 & F area2 & F area3 & F area4";
@@ -143,14 +198,14 @@ int main(int argc, char** argv) {
               << "| world | triangles | Büchi states | product states | planner ms | crossings | "
                  "crossings/s | next_step ns | replan (policy) ms | fresh search ms |\n"
               << "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
-    run_world("example1", w, w.mesh, formula, o.replans);
+    run_world("example1", w, w.mesh, formula, o.replans, csv ? &*csv : nullptr);
     // The same world refined: triangles ≈ 1.25 × free area / max_area (make_world's rule).
     double free_area = 0;
     const ab::Triangulation coarse = ab::triangulate(w, w.mesh);
     for (const ab::Triangle& tri : coarse.triangles()) free_area += tri.area;
     ab::MeshOptions fine = w.mesh;
     fine.max_area = 1.25 * free_area / static_cast<double>(o.triangles);
-    run_world("example1 refined", w, fine, formula, o.replans);
+    run_world("example1 refined", w, fine, formula, o.replans, csv ? &*csv : nullptr);
   } catch (const std::exception& e) {
     std::cerr << "bench_hybrid: error: " << e.what() << '\n';
     return 2;

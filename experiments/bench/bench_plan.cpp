@@ -5,7 +5,9 @@
 //   - 10^6 triangles × the 16-state coverage automaton under 10 s and 2 GB.
 //
 //   bench_plan [--quick] [--max-triangles N] [--tasks LIST] [--worlds LIST] [--no-length]
-//              [--timeout S]
+//              [--timeout S] [--csv FILE]
+//
+// With --csv, also one CSV row per case for experiments/run-all and plot.
 //
 // Every (world, size, task, cost model) runs in its own child process (the driver re-executes
 // itself with the hidden option --child), so that each peak memory figure — ru_maxrss of the
@@ -48,11 +50,15 @@
 #include "tlmp/logic/parse.hpp"
 #include "tlmp/planning/plan.hpp"
 
+#include "csv.hpp"
+
 namespace {
 
 namespace ab = tlmp::abstraction;
 namespace au = tlmp::automata;
 namespace pl = tlmp::planning;
+using tlmp::bench::csv_number;
+using tlmp::bench::CsvFile;
 
 constexpr std::string_view kUsage = R"(usage: bench_plan [options]
   --quick            sizes up to 10^4 triangles only (CI smoke)
@@ -61,6 +67,9 @@ constexpr std::string_view kUsage = R"(usage: bench_plan [options]
   --worlds LIST      comma-separated subset of grid,random
   --no-length        the hops cost model only
   --timeout S        seconds allowed per case (default 600)
+  --csv FILE         also write one CSV row per case: world,size,triangles,task,cost,
+                     buchi_states,product_states,product_edges,seconds_product,
+                     seconds_search,seconds_total,peak_mb,status
   --help             this text
 )";
 
@@ -481,6 +490,7 @@ struct Settings {
   std::vector<WorldKind> worlds{WorldKind::Grid, WorldKind::Random};
   bool length = true;
   unsigned timeout = 600;
+  std::optional<std::string> csv;
 };
 
 std::vector<std::string> split(std::string_view list) {
@@ -523,6 +533,8 @@ Settings parse_settings(const std::vector<std::string>& args) {
       s.max_triangles = parse_positive(flag, value());
     } else if (flag == "--no-length") {
       s.length = false;
+    } else if (flag == "--csv") {
+      s.csv = value();
     } else if (flag == "--timeout") {
       s.timeout = static_cast<unsigned>(parse_positive(flag, value()));
     } else if (flag == "--tasks") {
@@ -617,6 +629,35 @@ void print_row(const WorldSize& size, pl::CostModel cost, const Outcome& o) {
   std::fflush(stdout);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The --csv file: tidy data for experiments/run-all and plot.
+
+/// The case's outcome in one word: ok, unsatisfiable, check_failed (a lasso
+/// is_accepting_product_lasso rejects, or a Planner cost that differs), search_limit, timeout
+/// or failed (the child died or gave no result).
+std::string csv_status(const Outcome& o) {
+  if (!o.measured) return o.failure.rfind("timeout", 0) == 0 ? "timeout" : "failed";
+  const Measured& m = *o.measured;
+  if (!m.search_limit.empty()) return "search_limit";
+  if (!m.lasso_ok) return "check_failed";
+  return m.satisfiable ? "ok" : "unsatisfiable";
+}
+
+/// One CSV row per case. A search stopped at its limit has its product figures and no search
+/// or total time (the time until the limit is a lower bound, in the Markdown table only).
+void write_csv_row(CsvFile& csv, const WorldSize& size, const Task& task, pl::CostModel cost, const Outcome& o) {
+  std::vector<std::string> row{world_name(size.world), csv_number(size.nominal)};
+  const Measured* m = o.measured ? &*o.measured : nullptr;
+  const auto count = [&](std::size_t Measured::*field) { return m != nullptr ? std::to_string(m->*field) : ""; };
+  const bool searched = m != nullptr && m->search_limit.empty();
+  row.insert(row.end(), {count(&Measured::triangles), std::string(task.name), cost_name(cost),
+                         count(&Measured::buchi_states), count(&Measured::product_states),
+                         count(&Measured::product_edges), m != nullptr ? csv_number(m->product_s) : "",
+                         searched ? csv_number(m->search_s) : "", searched ? csv_number(m->total()) : "",
+                         csv_number(o.peak_mib), csv_status(o)});
+  csv.row(row);
+}
+
 using Key = std::tuple<WorldKind, std::size_t, std::string_view, pl::CostModel>;
 
 void print_summary(const std::map<Key, Outcome>& results) {
@@ -667,6 +708,15 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] == "--child") return child_main(args);
   const Settings settings = parse_settings(args);
+  std::optional<CsvFile> csv;
+  try {
+    csv = tlmp::bench::open_csv(settings.csv, {"world", "size", "triangles", "task", "cost", "buchi_states",
+                                               "product_states", "product_edges", "seconds_product",
+                                               "seconds_search", "seconds_total", "peak_mb", "status"});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_plan: error: %s\n", e.what());
+    return 2;
+  }
 
   std::printf("bench_plan: times are medians over `runs` runs (5-31 runs under %.0f ms, 3 under 1 s); "
               "Mstates/s = product states / total; peak = ru_maxrss of the case's own process.\n",
@@ -683,6 +733,14 @@ int main(int argc, char** argv) {
           if (cost == pl::CostModel::Length && (!settings.length || size.nominal > kLengthUpTo)) continue;
           Outcome outcome = run_isolated(size, *task, cost, settings.timeout);
           print_row(size, cost, outcome);
+          if (csv) {
+            try {
+              write_csv_row(*csv, size, *task, cost, outcome);
+            } catch (const std::exception& e) {
+              std::fprintf(stderr, "bench_plan: error: %s\n", e.what());
+              return 2;
+            }
+          }
           results.emplace(Key{world, size.parameter, task->name, cost}, std::move(outcome));
         }
       }

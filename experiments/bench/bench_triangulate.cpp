@@ -1,7 +1,9 @@
 // Triangulation and FTS construction at 10^3 … 10^6 triangles: wall time of triangulate and its
 // CGAL share (insertion, refinement), FTS construction time, CPU time of both, peak memory. Each size runs in a child process so that its peak resident set (VmHWM) is its own.
 //
-//   bench_triangulate [N ...]      (default: 1000 10000 100000 1000000)
+//   bench_triangulate [--quick] [--csv FILE] [N ...]   (default: 1000 10000 100000 1000000)
+//
+// Prints a table; --csv also writes one CSV row per size for experiments/run-all and plot.
 //
 // The world: a 100 × 80 room with six obstacles and five regions (two overlapping, one
 // crossing an obstacle, one crossing the boundary), refined by max_area (and a 20° minimum
@@ -11,20 +13,73 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tlmp/abstraction/fts.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 
+#include "csv.hpp"
+
 namespace {
 
 using namespace tlmp::abstraction;
+using tlmp::bench::csv_number;
+using tlmp::bench::CsvFile;
+
+constexpr std::string_view kUsage = R"(usage: bench_triangulate [options] [N ...]
+  N ...        target triangle counts (default: 1000 10000 100000 1000000)
+  --quick      the sizes 1000 and 10000 only (CI smoke), unless sizes are given
+  --csv FILE   also write one CSV row per size:
+               nominal,triangles,seconds_total,seconds_cgal,seconds_fts,peak_mb
+  --help       this text
+)";
+
+constexpr std::array kQuickTargets = {1e3, 1e4};
+
+struct Options {
+  std::vector<double> targets;
+  std::optional<std::string> csv;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--help") {
+      std::fputs(kUsage.data(), stdout);
+      std::exit(0);
+    } else if (arg == "--quick") {
+      quick = true;
+    } else if (arg == "--csv") {
+      if (i + 1 >= argc) throw std::invalid_argument("--csv needs a value");
+      o.csv = argv[++i];
+    } else {
+      double target = 0;
+      const auto [end, error] = std::from_chars(arg.data(), arg.data() + arg.size(), target);
+      if (error != std::errc() || end != arg.data() + arg.size() || !(target >= 1))
+        throw std::invalid_argument("not an option nor a triangle count of at least 1: " + std::string(arg));
+      o.targets.push_back(target);
+    }
+  }
+  if (o.targets.empty()) {
+    if (quick) o.targets.assign(kQuickTargets.begin(), kQuickTargets.end());
+    else o.targets = {1e3, 1e4, 1e5, 1e6};
+  }
+  return o;
+}
 
 Polygon rect(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -103,8 +158,14 @@ Row run_isolated(double max_area) {
   const pid_t child = fork();
   if (child == 0) {
     close(fd[0]);
-    const Row row = run(max_area);
-    if (write(fd[1], &row, sizeof row) != static_cast<ssize_t>(sizeof row)) _exit(1);
+    // The child leaves by _exit only: the parent's buffered output is not the child's to flush.
+    try {
+      const Row row = run(max_area);
+      if (write(fd[1], &row, sizeof row) != static_cast<ssize_t>(sizeof row)) _exit(1);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_triangulate: %s\n", e.what());
+      _exit(1);
+    }
     _exit(0);
   }
   close(fd[1]);
@@ -122,10 +183,10 @@ Row run_isolated(double max_area) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  std::vector<double> targets;
-  for (int i = 1; i < argc; ++i) targets.push_back(std::atof(argv[i]));
-  if (targets.empty()) targets = {1e3, 1e4, 1e5, 1e6};
+int main(int argc, char** argv) try {
+  const Options options = parse_options(argc, argv);
+  std::optional<CsvFile> csv = tlmp::bench::open_csv(
+      options.csv, {"nominal", "triangles", "seconds_total", "seconds_cgal", "seconds_fts", "peak_mb"});
 
   // Calibration: the number of triangles is about free area / (k · max_area); k from a small run.
   const double free_area = 100 * 80 - (15 * 10 + 5 * 45 + 20 * 5 + 10 * 20 + 20 * 5 + 10 * 10);
@@ -134,7 +195,7 @@ int main(int argc, char** argv) {
 
   std::printf("%10s %10s %10s %10s %10s %9s %7s %8s %9s %9s\n", "target", "max_area", "triangles",
               "vertices", "fts_edges", "wall_s", "cgal%", "fts_s", "cpu_s", "peak_MiB");
-  for (double target : targets) {
+  for (double target : options.targets) {
     Row r = run_isolated(free_area / (k * target));
     // The count is not quite proportional to 1/max_area (the band along the constraints): one
     // correction brings it within a few percent of the target.
@@ -144,6 +205,13 @@ int main(int argc, char** argv) {
                 r.triangles, r.vertices, r.fts_edges, r.seconds_triangulate,
                 100 * r.seconds_cgal / r.seconds_triangulate, r.seconds_fts, r.cpu, r.peak);
     std::fflush(stdout);
+    if (csv) {
+      csv->row({csv_number(target), std::to_string(r.triangles), csv_number(r.seconds_triangulate),
+                csv_number(r.seconds_cgal), csv_number(r.seconds_fts), r.peak < 0 ? "" : csv_number(r.peak)});
+    }
   }
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "bench_triangulate: error: %s\n", e.what());
+  return 2;
 }

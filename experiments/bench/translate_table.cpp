@@ -1,9 +1,11 @@
 // Translator benchmark: for every formula family of experiments/benchmarks/ltl/, tlmp's and
 // `spin -f`'s automaton sizes and times from the same run, side by side with the reference
 // sizes of LTL2BA 1.3 and Spot 2.12.1 (reference-sizes.tsv), with totals per family and the
-// rows where tlmp has more states than a peer listed explicitly.
+// rows where tlmp has more states than a peer listed explicitly; with --csv, the same figures as
+// a tidy CSV (one row per formula and tool) for experiments/run-all and plot.
 //
 //   bench_translate [--families and-f,and-gf,…] [--spin-timeout S] [--no-spin] [--max-n N]
+//                   [--quick] [--csv FILE]
 //
 // Edges are counted as LTL2BA and SPIN count them: guards to one target are one edge. Times are
 // wall-clock of the whole translation (tlmp in-process, best of 3; SPIN the whole process).
@@ -11,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -19,7 +22,9 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <sys/wait.h>
 #include <variant>
 #include <vector>
@@ -29,10 +34,16 @@
 #include "tlmp/logic/parse.hpp"
 #include "tlmp/logic/print.hpp"
 
+#include "csv.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using tlmp::bench::csv_count;
+using tlmp::bench::csv_number;
+using tlmp::bench::csv_text;
+using tlmp::bench::CsvFile;
 
 /// One tool's answer on one formula: sizes and milliseconds, or why there is none.
 struct Measure {
@@ -45,11 +56,28 @@ struct Reference {
   Measure ltl2ba, spot;
 };
 
+constexpr std::string_view kUsage = R"(usage: bench_translate [options]
+  --families LIST    comma-separated subset of the families (default: every *.ltl file of
+                     experiments/benchmarks/ltl)
+  --max-n N          the first N formulas of each family only (default: all)
+  --spin-timeout S   seconds allowed to each `spin -f` (default 10)
+  --no-spin          tlmp and the reference sizes only
+  --quick            CI smoke run (under a minute): --max-n 4 and --spin-timeout 1 unless given
+  --csv FILE         also write one CSV row per formula and tool:
+                     family,n,formula,tool,states,edges,ms,timeout
+  --help             this text
+)";
+
+/// --quick: the first formulas of each family, and a SPIN that gives up early.
+constexpr int kQuickMaxN = 4;
+constexpr double kQuickSpinTimeout = 1;
+
 struct Options {
   std::vector<std::string> families;
   double spin_timeout = 10;
   bool spin = true;
   int max_n = 1000;
+  std::optional<std::string> csv;
 };
 
 std::optional<std::size_t> parse_count(const std::string& cell) {
@@ -144,6 +172,19 @@ std::string ms_cell(const Measure& m) {
   return s.str();
 }
 
+/// One CSV row: a tool's measurement on one formula. Sizes and time only where the tool gave an
+/// automaton; `timeout` is 1 where it ran out of time (the reference cells say so too).
+void csv_row(CsvFile* csv, const std::string& family, int n, const std::string& formula, std::string_view tool,
+             const Measure& m, bool with_time) {
+  if (csv == nullptr) return;
+  csv->row({csv_text(family), std::to_string(n), csv_text(formula), csv_text(tool), csv_count(m.states),
+            csv_count(m.edges), with_time && m.states ? csv_number(m.ms) : "", m.note == "timeout" ? "1" : "0"});
+}
+
+/// A peer cell that stands for a run: an automaton, a time-out or an error. "skipped" (after a
+/// smaller n timed out), "off" (--no-spin), "no-X" and a missing reference are no measurement.
+bool was_run(const Measure& m) { return m.states || m.note == "timeout" || m.note == "error"; }
+
 struct Totals {
   std::size_t tlmp = 0, ltl2ba = 0, spot = 0, spin = 0;
   int rows_all = 0;  // rows where every tool answered: the totals are over those
@@ -151,7 +192,7 @@ struct Totals {
 
 void run_family(const std::string& family, const fs::path& file,
                 const std::map<std::pair<std::string, int>, Reference>& refs, const Options& options,
-                std::vector<std::string>& larger_rows) {
+                std::vector<std::string>& larger_rows, CsvFile* csv) {
   std::cout << "\n### " << family << "\n\n"
             << "| n | tlmp states | tlmp edges | tlmp ms | spin states | spin edges | spin ms | ltl2ba states | ltl2ba edges | spot states | spot edges |\n"
             << "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -179,6 +220,11 @@ void run_family(const std::string& family, const fs::path& file,
               << ms_cell(spin) << " | " << cell(ref.ltl2ba.states, ref.ltl2ba.note) << " | "
               << cell(ref.ltl2ba.edges, "") << " | " << cell(ref.spot.states, ref.spot.note) << " | "
               << cell(ref.spot.edges, "") << " |\n";
+    csv_row(csv, family, n, line, "tlmp", ours, true);
+    if (was_run(spin)) csv_row(csv, family, n, line, "spin", spin, true);
+    // The reference times are another machine's (reference-sizes.tsv): sizes only.
+    if (was_run(ref.ltl2ba)) csv_row(csv, family, n, line, "ltl2ba-ref", ref.ltl2ba, false);
+    if (was_run(ref.spot)) csv_row(csv, family, n, line, "spot-ref", ref.spot, false);
     if (ours.states && ref.ltl2ba.states && *ours.states > *ref.ltl2ba.states) {
       larger_rows.push_back(family + " " + std::to_string(n) + ": tlmp " + std::to_string(*ours.states) +
                             " > LTL2BA " + std::to_string(*ref.ltl2ba.states) + "   " + line);
@@ -201,6 +247,7 @@ void run_family(const std::string& family, const fs::path& file,
 
 Options parse_options(int argc, char** argv) {
   Options o;
+  bool quick = false, max_n_given = false, timeout_given = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -212,15 +259,25 @@ Options parse_options(int argc, char** argv) {
       for (std::string f; std::getline(ss, f, ',');) o.families.push_back(f);
     } else if (a == "--spin-timeout") {
       o.spin_timeout = std::stod(value());
+      timeout_given = true;
     } else if (a == "--no-spin") {
       o.spin = false;
     } else if (a == "--max-n") {
       o.max_n = std::stoi(value());
+      max_n_given = true;
+    } else if (a == "--quick") {
+      quick = true;
+    } else if (a == "--csv") {
+      o.csv = value();
+    } else if (a == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
     } else {
-      throw std::invalid_argument("unknown option " + a +
-                                  " (options: --families a,b --spin-timeout S --no-spin --max-n N)");
+      throw std::invalid_argument("unknown option " + a + " (see --help)");
     }
   }
+  if (quick && !max_n_given) o.max_n = kQuickMaxN;
+  if (quick && !timeout_given) o.spin_timeout = kQuickSpinTimeout;
   return o;
 }
 
@@ -236,14 +293,21 @@ int main(int argc, char** argv) try {
     }
     std::sort(options.families.begin(), options.families.end());
   }
+  for (const auto& family : options.families) {
+    if (!fs::is_regular_file(dir / (family + ".ltl")))
+      throw std::invalid_argument("unknown family " + family + " (no " + (dir / (family + ".ltl")).string() + ")");
+  }
   if (options.spin && std::system("command -v spin >/dev/null 2>&1") != 0) {
     std::cerr << "bench_translate: spin is not installed (scripts/install-deps); run with --no-spin\n";
     return 2;
   }
+  std::optional<CsvFile> csv = tlmp::bench::open_csv(
+      options.csv, {"family", "n", "formula", "tool", "states", "edges", "ms", "timeout"});
   std::cout << "## Translator sizes: tlmp and SPIN measured in this run; LTL2BA 1.3 and Spot 2.12.1 "
                "from reference-sizes.tsv\n";
   std::vector<std::string> larger_rows;
-  for (const auto& family : options.families) run_family(family, dir / (family + ".ltl"), refs, options, larger_rows);
+  for (const auto& family : options.families) 
+    run_family(family, dir / (family + ".ltl"), refs, options, larger_rows, csv ? &*csv : nullptr);
   std::cout << "\n### Rows where tlmp has more states than LTL2BA or Spot\n\n";
   if (larger_rows.empty()) std::cout << "none\n";
   for (const auto& row : larger_rows) std::cout << "- " << row << '\n';
