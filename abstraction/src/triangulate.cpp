@@ -451,13 +451,37 @@ std::size_t seed_lattice(Cdt& cdt, const MeshOptions& options) {
   return seeds.size();
 }
 
-void refine(Cdt& cdt, const MeshOptions& options) {
+/// The most vertices refinement may create before it is deemed not to terminate: 20 times
+/// what the size bounds ask for (a triangle of area max_area, or equilateral with side
+/// max_edge, per unit of free area), plus 10^5 for what the angle bound and the constraints
+/// add. Delaunay refinement terminates for min_angle ≤ 20.7° when input angles are not
+/// small; the random campaign found a world (sharp constraint angles, size bound only) on which
+/// CGAL's Mesh_2 never stops.
+std::size_t refinement_vertex_limit(const MeshOptions& options, double free_area, std::size_t initial) {
+  double wanted = 0;
+  if (options.max_area) wanted = std::max(wanted, free_area / *options.max_area);
+  if (options.max_edge) wanted = std::max(wanted, free_area / (0.433 * *options.max_edge * *options.max_edge));
+  return initial + static_cast<std::size_t>(std::min(20 * wanted, 1e9)) + 100'000;
+}
+
+void refine(Cdt& cdt, const MeshOptions& options, double free_area) {
   const double sine = std::sin(options.min_angle * std::numbers::pi / 180);
   MeshCriteria criteria(sine * sine, options.max_edge.value_or(0), options.max_area.value_or(0));
-  // The domain is given by our marks (domain_specified = true): without them Mesh_2 would
-  // treat every region boundary as a wall and leave out the regions nested inside others.
+  const std::size_t limit = refinement_vertex_limit(options, free_area, cdt.number_of_vertices());
   try {
-    CGAL::refine_Delaunay_mesh_2(cdt, criteria, /*domain_specified=*/true);
+    CGAL::Delaunay_mesher_2<Cdt, MeshCriteria> mesher(cdt, criteria);
+    // The domain is given by our marks (domain_specified = true): without them Mesh_2 would
+    // treat every region boundary as a wall and leave out the regions nested inside others.
+    mesher.init(/*domain_specified=*/true);
+    while (mesher.step_by_step_refine_mesh()) {
+      if (cdt.number_of_vertices() > limit) {
+        throw TriangulationError(
+            "mesh refinement did not terminate: more than " + std::to_string(limit) +
+            " vertices, 20 times what the size bounds ask for (sharp angles between region or "
+            "hole edges can make Delaunay refinement run forever); use a larger max_area / "
+            "max_edge, a min_angle, or move those edges apart");
+      }
+    }
   } catch (const CGAL::Failure_exception& e) {
     // Seen on random worlds whose region and hole edges cross or overlap near one another:
     // the crossing points, rounded to doubles, leave constraints that Mesh_2's edge splitting
@@ -636,7 +660,7 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
     drop_constraints_outside_domain(cdt);
     // Seeds fall inside domain cells only, so the cells and their marks are recomputed as such.
     if (seed_lattice(cdt, options) > 0) mark_domain(cdt, w);
-    refine(cdt, options);
+    refine(cdt, options, free_space_area(w));
     cgal_seconds += seconds_since(cgal_start);
   }
 

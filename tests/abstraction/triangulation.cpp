@@ -806,3 +806,13 @@ TEST_CASE("a world whose mesh refinement fails in CGAL is a TriangulationError, 
   CHECK_THROWS_WITH(triangulate(w, w.mesh), Catch::Contains("mesh refinement failed"));
   CHECK(triangulate(w, MeshOptions{}).num_triangles() > 0);
 }
+
+TEST_CASE("a world on which mesh refinement would never stop is a TriangulationError, not a hang") {
+  // Campaign seed 836 (experiments/campaign --dump-world 836): sharp angles between region and
+  // hole edges, max_area 1.5 and no minimum angle; CGAL's Mesh_2 refines forever. The vertex
+  // limit (20 times what max_area asks for, plus 10^5) stops it with a message.
+  const std::string text = R"json({"boundary": [[0.0, 0.0], [10.0, 0.0], [10.0, 8.0], [0.0, 8.0]], "holes": [[[5.228416576417756, 4.089754215509505], [4.174218487715641, 4.150913494130895], [4.9777683888075055, 3.6293934020212757]]], "initial": [3.004991104219977, 6.367844875474093], "mesh": {"max_area": 1.5}, "name": "random", "regions": [{"name": "r1", "polygon": [[7.367967365946749, 1.833408340494809], [8.526584367807532, 1.833408340494809], [8.526584367807532, 3.132285367878419], [7.367967365946749, 3.132285367878419]]}, {"name": "r2", "polygon": [[6.9420330902024885, 0.591114307760004], [8.055708088967533, 0.591114307760004], [8.055708088967533, 2.3440594027036683], [6.9420330902024885, 2.3440594027036683]]}, {"name": "r3", "polygon": [[3.5761834311057554, 3.3824672059326084], [5.0434209919679684, 3.3824672059326084], [5.0434209919679684, 4.5278065289701015], [3.5761834311057554, 4.5278065289701015]]}, {"name": "r4", "polygon": [[6.632020563549005, 1.833408340494809], [7.94727586687714, 1.833408340494809], [7.94727586687714, 2.726697788741782], [6.632020563549005, 2.726697788741782]]}]})json";
+  const Workspace w = parse_world(text, "seed836");
+  CHECK_THROWS_WITH(triangulate(w, w.mesh), Catch::Contains("mesh refinement did not terminate"));
+  CHECK(triangulate(w, MeshOptions{}).num_triangles() > 0);
+}
