@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -31,6 +32,8 @@
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/semantics.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/verify/continuous.hpp"
+#include "tlmp/verify/trajectory.hpp"
 
 namespace {
 
@@ -39,6 +42,7 @@ namespace au = tlmp::automata;
 namespace hy = tlmp::hybrid;
 namespace lo = tlmp::logic;
 namespace pl = tlmp::planning;
+namespace ve = tlmp::verify;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -124,7 +128,6 @@ void write_file(const fs::path& path, const std::string& text) {
 }
 
 /// The triangles a run entered, start first (transitions are in time order).
-std::size_t triangles_entered(const hy::ExecutionResult& r) { return r.trajectory.transitions.size() + 1; }
 
 struct Setup {
   ab::Workspace world;
@@ -151,12 +154,53 @@ Setup set_up(const Options& o) {
   return s;
 }
 
-void print_run_line(const std::string& name, const hy::ExecutionResult& r, bool satisfies) {
+/// The continuous verdict of a run's trajectory (verify module, paper Sec. IV-B): regions as
+/// closed sets, with the robustness degree.
+ve::Verdict continuous_verdict(const Setup& s, const hy::ExecutionResult& r) {
+  return ve::verify_trajectory(s.world, s.phi, ve::timed_path(r.trajectory));
+}
+
+void print_run_line(const Setup& s, const std::string& name, const hy::ExecutionResult& r) {
+  const ve::Verdict v = continuous_verdict(s, r);
   std::cout << "| " << name << " | " << (r.accepted ? "yes" : "no") << " | " << r.crossings << " | "
             << r.trajectory.teleports.size() << " | " << r.missed_transitions << " | " << r.divergences
-            << " | " << r.trajectory.replans.size() << " | " << (satisfies ? "yes" : "no") << " | "
+            << " | " << r.trajectory.replans.size() << " | "
+            << (lo::evaluate(s.phi, r.observed_word) ? "yes" : "no") << " | "
+            << (v.satisfied ? "yes" : "no") << " (ρ = " << fixed(v.robustness.value_or(0), 3) << ") | "
             << fixed(r.trajectory.samples.empty() ? 0 : r.trajectory.samples.back().t, 1) << " | "
             << fixed(1000 * r.seconds, 1) << " |\n";
+}
+
+/// K = 3 random teleports over seeds 1..N under one supervision mode: one table row, and
+/// whether every run was accepted with its word and its trajectory satisfying φ.
+bool print_seed_summary(const Setup& s, const std::string& name, const hy::ExecutionOptions& options,
+                        std::size_t seeds) {
+  std::size_t accepted = 0, satisfied = 0, continuous = 0, teleports = 0, missed = 0;
+  double replans = 0, divergences = 0, min_rho = std::numeric_limits<double>::infinity();
+  std::size_t max_replans = 0;
+  const auto start = Clock::now();
+  for (std::size_t seed = 1; seed <= seeds; ++seed) {
+    hy::AdversaryOptions a;
+    a.teleports = kTeleports;
+    a.seed = seed;
+    const hy::ExecutionResult r = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, options, a);
+    const ve::Verdict v = continuous_verdict(s, r);
+    accepted += r.accepted ? 1 : 0;
+    satisfied += lo::evaluate(s.phi, r.observed_word) ? 1 : 0;
+    continuous += v.satisfied ? 1 : 0;
+    min_rho = std::min(min_rho, v.robustness.value_or(0));
+    teleports += r.trajectory.teleports.size();
+    missed += r.missed_transitions;
+    replans += static_cast<double>(r.trajectory.replans.size());
+    max_replans = std::max(max_replans, r.trajectory.replans.size());
+    divergences += static_cast<double>(r.divergences);
+  }
+  const double n = static_cast<double>(seeds);
+  std::cout << "| " << name << " | " << seeds << " | " << accepted << " | " << satisfied << " | "
+            << continuous << " | " << fixed(min_rho, 3) << " | " << teleports << " | " << missed << " | "
+            << fixed(divergences / n) << " | " << fixed(replans / n) << " | " << max_replans << " | "
+            << fixed(seconds_since(start), 2) << " |\n";
+  return accepted == seeds && satisfied == seeds && continuous == seeds;
 }
 
 }  // namespace
@@ -224,43 +268,26 @@ int main(int argc, char** argv) {
 
     std::cout << "## Closed-loop runs\n\n"
               << "| run | accepted | crossings | teleports | missed | divergences | replans | "
-                 "word ⊨ φ | simulated s | wall ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
-    print_run_line("event-driven", event, lo::evaluate(s.phi, event.observed_word));
-    print_run_line("sampled, dt = " + fixed(o.sample_dt, 2) + " s", sampled,
-                   lo::evaluate(s.phi, sampled.observed_word));
-    print_run_line("event-driven, K = 3 teleports (seed 1)", teleported,
-                   lo::evaluate(s.phi, teleported.observed_word));
-    std::cout << '\n';
+                 "word ⊨ φ | trajectory ⊨_C φ | simulated s | wall ms |\n"
+                 "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    print_run_line(s, "event-driven", event);
+    print_run_line(s, "sampled, dt = " + fixed(o.sample_dt, 2) + " s", sampled);
+    print_run_line(s, "event-driven, K = 3 teleports (seed 1)", teleported);
+    std::cout << "\n`trajectory ⊨_C φ`: the continuous semantics of the trajectory (tlmp verify, regions "
+                 "as closed sets), with its robustness degree ρ.\n\n";
 
     if (o.seeds > 0) {
-      std::size_t accepted = 0, satisfied = 0, teleports = 0;
-      double replans = 0, divergences = 0, crossings = 0, triangles = 0;
-      std::size_t max_replans = 0;
-      const auto start = Clock::now();
-      for (std::size_t seed = 1; seed <= o.seeds; ++seed) {
-        hy::AdversaryOptions a;
-        a.teleports = kTeleports;
-        a.seed = seed;
-        const hy::ExecutionResult r = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, {}, a);
-        accepted += r.accepted ? 1 : 0;
-        satisfied += lo::evaluate(s.phi, r.observed_word) ? 1 : 0;
-        teleports += r.trajectory.teleports.size();
-        replans += static_cast<double>(r.trajectory.replans.size());
-        max_replans = std::max(max_replans, r.trajectory.replans.size());
-        divergences += static_cast<double>(r.divergences);
-        crossings += static_cast<double>(r.crossings);
-        triangles += static_cast<double>(triangles_entered(r));
-      }
-      const double n = static_cast<double>(o.seeds);
       std::cout << "## Against the adversary (Definition 1): K = " << kTeleports
-                << " random teleports, seeds 1.." << o.seeds << ", event-driven supervision\n\n"
-                << "| runs | all accepted | words ⊨ φ | teleports made | mean replans | max replans | "
-                   "mean divergences | mean crossings | wall s |\n|---|---|---|---|---|---|---|---|---|\n"
-                << "| " << o.seeds << " | " << (accepted == o.seeds ? "yes" : "no") << " (" << accepted
-                << ") | " << satisfied << " | " << teleports << " | " << fixed(replans / n) << " | "
-                << max_replans << " | " << fixed(divergences / n) << " | " << fixed(crossings / n)
-                << " | " << fixed(seconds_since(start), 2) << " |\n\n";
-      if (accepted != o.seeds || satisfied != o.seeds) {
+                << " random teleports, seeds 1.." << o.seeds << "\n\n"
+                << "| supervision | runs | accepted | words ⊨ φ | trajectories ⊨_C φ | least ρ | "
+                   "teleports made | missed transitions | mean divergences | mean replans | max replans | "
+                   "wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      const bool event_ok = print_seed_summary(s, "event-driven", {}, o.seeds);
+      // Sampled supervision with jumps is measured, not required: between samples the robot
+      // may cross a region φ forbids unseen, or circle without progress (docs/hybrid.md).
+      print_seed_summary(s, "sampled, dt = " + fixed(o.sample_dt, 2) + " s", sampled_options, o.seeds);
+      std::cout << '\n';
+      if (!event_ok) {
         std::cerr << "example1: some adversarial runs did not satisfy φ\n";
         return 1;
       }

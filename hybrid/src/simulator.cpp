@@ -105,6 +105,24 @@ Barycentric barycentric_of(const abstraction::Triangulation& t, TriangleId q) {
   return b;
 }
 
+/// A wall crossing found by root finding lies on the wall up to the integration error, often
+/// an ulp or more outside the free space. The robot stops there, so the point is moved onto the
+/// closed triangle: the closest point of the wall's segment, then, while exact point location
+/// still says Outside, a little towards the centroid. (Found by the continuous-semantics
+/// checker of the verify module: sampled runs that "left the free space" by 1e-15.)
+Point onto_closed_triangle(const abstraction::Triangulation& t, TriangleId q, int edge, const Point& x) {
+  const abstraction::Triangle& tri = t.triangle(q);
+  const Point& a = t.vertices()[tri.vertex[(edge + 1) % 3]];
+  const Point& b = t.vertices()[tri.vertex[(edge + 2) % 3]];
+  const Point d = b - a;
+  const double s = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  Point y = a + s * d;
+  for (double step = 1e-12; t.locate(y).kind == abstraction::Location::Kind::Outside && step <= 1; step *= 4) {
+    y = (1 - step) * (a + s * d) + step * tri.centroid;
+  }
+  return y;
+}
+
 /// The CVODE name of a return flag (CVodeGetReturnFlagName allocates it).
 std::string flag_name(int flag) {
   char* name = CVodeGetReturnFlagName(flag);
@@ -502,6 +520,9 @@ RunResult Simulator::run(const AffineField& field, double t0, const Point& x0, T
   // on into the neighbour.
   const auto cross_edge = [&](int edge) {
     const abstraction::Triangle& tri = s.triangulation.triangle(result.triangle);
+    if (tri.edge_kind[edge] != abstraction::EdgeKind::Interior) {
+      x = onto_closed_triangle(s.triangulation, result.triangle, edge, x);
+    }
     Crossing c;
     c.t = t;
     c.x = x;

@@ -228,6 +228,9 @@ TEST_CASE("constant fields: the crossing time, point and edge match the ray's ex
     RC_ASSERT(!c.to.has_value());
     RC_ASSERT(r.t == c.t);
     RC_ASSERT(r.x == c.x);
+    // Where the robot stops lies in the closed free space, by exact point location (the root
+    // is only accurate to the integration error; the simulator moves it onto the triangle).
+    RC_ASSERT(t.locate(c.x).kind != tlmp::abstraction::Location::Kind::Outside);
   });
 }
 
