@@ -13,3 +13,8 @@ target_include_directories(tlmp_abstraction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(tlmp_abstraction PUBLIC tlmp::logic tlmp::core Eigen3::Eigen
                       PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::options)
 target_compile_features(tlmp_abstraction PUBLIC cxx_std_20)
+# CGAL's assertions stay on in Release (CGAL_DEBUG overrides NDEBUG): on some inputs Mesh_2
+# fails an assertion (docs/abstraction.md), which triangulate reports as a TriangulationError;
+# compiled out, the same input would crash. The verify module's CGAL file does the same, so
+# that every CGAL translation unit is compiled alike.
+target_compile_definitions(tlmp_abstraction PRIVATE CGAL_DEBUG)

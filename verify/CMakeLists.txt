@@ -15,3 +15,4 @@ target_link_libraries(tlmp_verify PUBLIC tlmp::hybrid tlmp::planning tlmp::abstr
                       tlmp::automata tlmp::logic tlmp::core
                       PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::options)
 target_compile_features(tlmp_verify PUBLIC cxx_std_20)
+target_compile_definitions(tlmp_verify PRIVATE CGAL_DEBUG)  # as tlmp::abstraction (see there)
