@@ -11,7 +11,7 @@ add_library(tlmp_abstraction ${tlmp_abstraction_sources})
 add_library(tlmp::abstraction ALIAS tlmp_abstraction)
 target_include_directories(tlmp_abstraction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tlmp_abstraction PUBLIC tlmp::logic tlmp::core Eigen3::Eigen
-                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::options)
+                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::json_dom tlmp::options)
 target_compile_features(tlmp_abstraction PUBLIC cxx_std_20)
 # CGAL's assertions stay on in Release (CGAL_DEBUG overrides NDEBUG): on some inputs Mesh_2
 # fails an assertion (docs/abstraction.md), which triangulate reports as a TriangulationError;
