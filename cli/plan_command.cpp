@@ -149,7 +149,7 @@ json plan_json(const pl::Plan& plan, const PlanArgs& args, const std::string& fo
             {"halting_states", s.halting_states},
             {"full_product_states", s.full_product_states},
             {"memory_bytes", s.memory_bytes},
-            {"sccs", s.sccs},
+            {"sccs", s.sccs ? json(*s.sccs) : json(nullptr)},
             {"satisfiable", plan.satisfiable},
             {"halts", plan.halts},
             {"prefix", steps_json(plan.prefix)},
@@ -204,7 +204,7 @@ void print_summary(const pl::Plan& plan, const PlanArgs& args, const std::string
             << "automaton:    " << count(s.buchi_states, "Büchi state") << '\n'
             << "product:      " << count(s.product_states, "reachable state") << ", "
             << count(s.product_edges, "edge") << ", " << s.halting_states << " halting, "
-            << count(s.sccs, "SCC") << ", "
+            << (s.sccs ? count(*s.sccs, "SCC") : std::string("SCCs not needed")) << ", "
             << mebibytes(s.memory_bytes) << " MiB\n"
             << "              (the paper's count |Q|·|S| + |S0|: " << s.full_product_states << ")\n"
             << "cost model:   " << args.cost << " (beta " << args.beta << ")\n";

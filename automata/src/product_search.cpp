@@ -67,16 +67,23 @@ void check_product(const Product& a, const LetteredSystem& d) {
               ")");
   }
   const std::size_t system_states = d.graph.num_vertices();
+  // build_product puts the Start states first: then "t is Start" is t < leading_starts, and
+  // only other layouts need the per-state test in the edge loop below.
+  std::size_t starts = 0;
+  std::size_t leading_starts = 0;
   for (std::size_t p = 0; p < n; ++p) {
-    if (a.system[p] != kStart && a.system[p] >= system_states) {
+    if (a.system[p] == kStart) {
+      if (starts++ == p) leading_starts = p + 1;
+    } else if (a.system[p] >= system_states) {
       bad_input("product state " + str(p) + " has system state " + str(a.system[p]) +
                 " but the LetteredSystem has " + str(system_states));
     }
   }
+  const bool starts_lead = starts == leading_starts;
   for (std::size_t e = 0; e < a.graph.targets.size(); ++e) {
     const std::uint32_t t = a.graph.targets[e];
     if (t >= n) bad_input("product edge " + str(e) + " targets state " + str(t) + " of " + str(n));
-    if (a.system[t] == kStart) {
+    if (starts_lead ? t < leading_starts : is_start(a, t)) {
       bad_input("product edge " + str(e) + " enters the Start state " + str(t) +
                 " (nothing may enter Start)");
     }
@@ -472,6 +479,75 @@ void backward_pass(const Product& a, const EdgeCosts& costs,
   }
 }
 
+/// backward_pass for unit edge costs and integral goal values (the hops model), breadth-first
+/// level by level: the goals of value L join the queue when level L starts, and the states of
+/// level L give their predecessors without a smaller value the value L + 1. With unit costs a
+/// state's first value below its own is final, so each state is queued at most once and no
+/// settled flag or stale queue entry is needed; the values and the ties (the smaller id among
+/// equally cheap successors) are those of backward_pass, whose result does not depend on the
+/// order in which the states of one level are expanded. Values are kept as 32-bit integers
+/// (`fits_levels`), half the bytes of the doubles, which matters: the pass is bound by its
+/// random reads of them.
+constexpr std::uint32_t kNoLevel = ~std::uint32_t{0};
+
+bool fits_levels(const Product& a, const std::vector<std::uint32_t>& goals, const Policy& policy) {
+  const double most = goals.empty() ? 0 : policy.cost[goals.back()];
+  return most + static_cast<double>(a.num_states()) < static_cast<double>(kNoLevel);
+}
+
+void breadth_first_pass(const Product& a, const std::vector<std::uint32_t>& goals,
+                        Policy& policy) {
+  const std::size_t n = a.num_states();
+  const CsrGraph predecessors = reversed(a.graph);
+  // level[v]: v's value so far (kNoLevel: none). Start states get 0, below any value offered,
+  // so they are never relaxed; finish_start_states sets them.
+  std::vector<std::uint32_t> level(n, kNoLevel);
+  std::vector<bool> own(n, false);
+  std::vector<std::uint32_t> goal_level(goals.size());
+  for (std::uint32_t p = 0; p < n; ++p) {
+    if (is_start(a, p)) level[p] = 0;
+  }
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    goal_level[i] = static_cast<std::uint32_t>(policy.cost[goals[i]]);
+    level[goals[i]] = goal_level[i];
+    own[goals[i]] = true;
+  }
+  std::vector<std::uint32_t> queue;
+  queue.reserve(n);
+  std::size_t head = 0;
+  std::size_t next_goal = 0;
+  std::uint32_t current = goals.empty() ? 0 : goal_level.front();
+  while (head < queue.size() || next_goal < goals.size()) {
+    if (head == queue.size()) current = std::max(current, goal_level[next_goal]);
+    for (; next_goal < goals.size() && goal_level[next_goal] <= current; ++next_goal) {
+      // A goal whose own value was beaten was queued with its better value.
+      if (own[goals[next_goal]]) queue.push_back(goals[next_goal]);
+    }
+    const std::size_t level_end = queue.size();
+    const std::uint32_t offered = current + 1;
+    for (; head < level_end; ++head) {
+      const std::uint32_t u = queue[head];
+      for (std::uint32_t v : predecessors.successors(u)) {
+        if (offered < level[v]) {
+          level[v] = offered;
+          policy.next[v] = u;
+          own[v] = false;
+          queue.push_back(v);
+        } else if (offered == level[v] && !own[v] && u < policy.next[v]) {
+          policy.next[v] = u;
+        }
+      }
+    }
+    current = offered;
+  }
+  for (std::uint32_t p = 0; p < n; ++p) {
+    if (level[p] != kNoLevel && !is_start(a, p)) policy.cost[p] = level[p];
+  }
+  for (std::uint32_t g : goals) {
+    if (!own[g]) policy.own_cycle_cost[g] = kInfinity;
+  }
+}
+
 /// Start states have no predecessors: each takes its best successor after the pass.
 void finish_start_states(const Product& a, const EdgeCosts& costs, Policy& policy) {
   for (std::uint32_t p = 0; p < a.num_states(); ++p) {
@@ -517,13 +593,10 @@ bool bucket_queue_fits(const Product& a, const EdgeCosts& costs,
   return max_value + costs.max_edge_cost() * static_cast<double>(a.num_states()) < kMaxExactInteger;
 }
 
-}  // namespace
-
-Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sccs,
-                       const SearchOptions& options) {
-  check_options(options);
-  check_product(a, d);
-  check_sccs(a, sccs);
+/// feedback_policy on checked input; `sccs` is null only when no accepting state lacks the
+/// stutter loop, so that there are no cycle goals to find.
+Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
+                 const SearchOptions& options) {
   const EdgeCosts costs(a, d);
   const std::size_t n = a.num_states();
   Policy policy;
@@ -532,12 +605,12 @@ Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sc
   policy.own_cycle_cost.assign(n, kInfinity);
 
   // The goals' own values V(g) = β × (halt cost, or shortest cycle cost).
-  CycleSearch cycles(a, &sccs, costs, options.max_cycle_work);
+  CycleSearch cycles(a, sccs, costs, options.max_cycle_work);
   for (std::uint32_t p = 0; p < n; ++p) {
     if (is_halting_goal(a, p)) {
       policy.own_cycle_cost[p] = costs.halt(p);
       policy.next[p] = p;
-    } else if (is_cycle_goal(a, sccs, p) && !is_start(a, p)) {
+    } else if (sccs != nullptr && is_cycle_goal(a, *sccs, p) && !is_start(a, p)) {
       policy.own_cycle_cost[p] = cycles.run(p);
       policy.next[p] = cycles.first_step();
     } else {
@@ -547,13 +620,42 @@ Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sc
   }
 
   const std::vector<std::uint32_t> goals = goals_by_value(a, policy);
-  if (bucket_queue_fits(a, costs, goals, policy)) {
+  if (costs.unit() && bucket_queue_fits(a, costs, goals, policy) && fits_levels(a, goals, policy)) {
+    breadth_first_pass(a, goals, policy);
+  } else if (bucket_queue_fits(a, costs, goals, policy)) {
     backward_pass(a, costs, goals, BucketQueue(costs.max_edge_cost()), policy);
   } else {
     backward_pass(a, costs, goals, HeapQueue(), policy);
   }
   finish_start_states(a, costs, policy);
   return policy;
+}
+
+}  // namespace
+
+bool needs_sccs(const Product& a) {
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+    if (a.accepting[p] && !a.halting[p] && !is_start(a, p)) return true;
+  }
+  return false;
+}
+
+Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sccs,
+                       const SearchOptions& options) {
+  check_options(options);
+  check_product(a, d);
+  check_sccs(a, sccs);
+  return policy_of(a, d, &sccs, options);
+}
+
+Policy halting_policy(const Product& a, const LetteredSystem& d, const SearchOptions& options) {
+  check_options(options);
+  check_product(a, d);
+  if (needs_sccs(a)) {
+    bad_input("halting_policy: the product has accepting states without a stutter "
+              "loop, so the SCCs are needed to find the accepting cycles");
+  }
+  return policy_of(a, d, nullptr, options);
 }
 
 std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d,

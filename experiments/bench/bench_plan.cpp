@@ -5,7 +5,7 @@
 //   - 10^6 triangles × the 16-state coverage automaton under 10 s and 2 GB.
 //
 //   bench_plan [--quick] [--max-triangles N] [--tasks LIST] [--worlds LIST] [--no-length]
-//              [--timeout S] [--csv FILE]
+//              [--timeout S] [--csv FILE] [--allocator thp|default]
 //
 // With --csv, also one CSV row per case for experiments/run-all and plot.
 //
@@ -13,9 +13,11 @@
 // itself with the hidden option --child), so that each peak memory figure — ru_maxrss of the
 // child from wait4 — is that case's alone: world construction, translation, the product, its
 // SCCs, the policy and the lasso, then the Planner doing the same. Phases are timed with
-// steady_clock; a case whose pipeline takes under 50 ms is repeated (5 … 31 runs), one under
-// 1 s three times, and the medians are reported. Build in Release; docs/bench_plan.md
-// describes the worlds and the columns.
+// steady_clock; a case whose first run takes under 1 s is run again 5 … 31 times (about 0.3 s)
+// and the medians of those runs are reported; the first run is also reported alone (a planner
+// called once). The children run with glibc's transparent-huge-page tunable unless
+// --allocator default (see kThpTunable). Build in Release; docs/bench_plan.md describes the
+// worlds and the columns.
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -69,12 +71,20 @@ constexpr std::string_view kUsage = R"(usage: bench_plan [options]
   --timeout S        seconds allowed per case (default 600)
   --csv FILE         also write one CSV row per case: world,size,triangles,task,cost,
                      buchi_states,product_states,product_edges,seconds_product,
-                     seconds_search,seconds_total,peak_mb,status
+                     seconds_search,seconds_total,peak_mb,status,seconds_first
+  --allocator A      thp (default): the cases run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
+                     so that malloc backs large arrays with transparent huge pages;
+                     default: glibc's default allocator (every run first-touches 4 KiB pages)
   --help             this text
 )";
 
-/// Cases shorter than this are repeated and the median is reported.
-constexpr double kRepeatBelowSeconds = 0.050;
+/// What --allocator thp adds to the children's GLIBC_TUNABLES: malloc asks for transparent huge
+/// pages (madvise) on the memory it maps. On the project machine, a virtual machine, the first
+/// touch of a 4 KiB page costs about 15 µs, so a 20 MiB product would spend some 75 ms in page
+/// faults on every run with the default allocator; with huge pages it is 512 times fewer faults.
+/// The library's own hint (automata/src/memory_hints.hpp) covers only arrays of 8 MiB and more.
+constexpr std::string_view kThpTunable = "glibc.malloc.hugetlb=1";
+
 /// The cost model `length` is measured up to this many (nominal) triangles.
 constexpr double kLengthUpTo = 1e5;
 /// P_MAS_TG (Python, networkx) on the 100 × 100 grid, coverage task, 160,000 product states,
@@ -268,6 +278,7 @@ ab::Triangulation random_world(double target, ab::Point& start) {
 struct Measured {
   std::size_t triangles = 0, buchi_states = 0, product_states = 0, product_edges = 0, product_bytes = 0;
   double system_s = 0, product_s = 0, search_s = 0, planner_s = 0;
+  double first_s = 0;  ///< product + search of the first run alone (no cache or allocator warmed)
   bool satisfiable = false;
   bool lasso_ok = false;  ///< is_accepting_product_lasso holds and the Planner's cost agrees
   double cost = 0;
@@ -285,14 +296,14 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[m] : (v[m - 1] + v[m]) / 2;
 }
 
-/// How many runs in all, given the first: under 50 ms enough for about 0.3 s, between 5 and 31;
-/// three up to 1 s (the machine is shared: one run can be caught by a neighbour's burst); else
-/// one.
-std::size_t runs_for(double first_seconds) {
-  if (first_seconds >= 1) return 1;
-  if (first_seconds >= kRepeatBelowSeconds) return 3;
-  const double wanted = 0.3 / std::max(first_seconds, 1e-6);
-  return static_cast<std::size_t>(std::clamp(wanted, 5.0, 31.0));
+/// Whether to run the pipeline again, after `done` repeats that took `spent` seconds, given the
+/// first run: never from 1 s on (the first is then the measurement: at that size the work
+/// dwarfs the first touch of the memory); else at least five repeats (the machine is shared:
+/// one run can be caught by a neighbour's burst) and then until about 0.3 s are spent, at most
+/// 31. The first run is reported on its own.
+bool repeat_again(double first_seconds, std::size_t done, double spent) {
+  if (first_seconds >= 1) return false;
+  return done < 5 || (done < 31 && spent < 0.3);
 }
 
 struct PipelineRun {
@@ -315,11 +326,15 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
     first->product_bytes = a.memory_bytes();
   }
   const auto search_start = std::chrono::steady_clock::now();
-  const au::Sccs sccs = au::strongly_connected_components(a.graph);
   const au::SearchOptions options;
   std::optional<au::Policy> policy;
   try {
-    policy = au::feedback_policy(a, d, sccs, options);
+    // As the Planner does: Tarjan only when some accepting state does not halt.
+    if (au::needs_sccs(a)) {
+      policy = au::feedback_policy(a, d, au::strongly_connected_components(a.graph), options);
+    } else {
+      policy = au::halting_policy(a, d, options);
+    }
   } catch (const au::SearchLimit& e) {
     if (first != nullptr) first->search_limit = e.what();
     return {system_s, product_s, seconds_since(search_start)};
@@ -355,9 +370,16 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
     m.runs = 1;
     return m;
   }
-  std::vector<PipelineRun> runs{first};
-  const std::size_t n = runs_for(first.system_s + first.product_s + first.search_s);
-  while (runs.size() < n) runs.push_back(run_pipeline(t, b, x0, cost, nullptr));
+  m.first_s = first.product_s + first.search_s;
+  // The medians are over the repeated runs; the first one, which also first-touches the
+  // allocator's memory and the caches, stands for itself in `first ms`.
+  std::vector<PipelineRun> runs;
+  const double first_total = first.system_s + first.product_s + first.search_s;
+  for (double spent = 0; repeat_again(first_total, runs.size(), spent);) {
+    runs.push_back(run_pipeline(t, b, x0, cost, nullptr));
+    spent += runs.back().system_s + runs.back().product_s + runs.back().search_s;
+  }
+  if (runs.empty()) runs.push_back(first);
   m.runs = runs.size();
   const auto column = [&](double PipelineRun::*field) {
     std::vector<double> v;
@@ -392,7 +414,7 @@ std::string serialise(const Measured& m) {
   out << m.triangles << ' ' << m.buchi_states << ' ' << m.product_states << ' ' << m.product_edges << ' '
       << m.product_bytes << ' ' << m.system_s << ' ' << m.product_s << ' ' << m.search_s << ' ' << m.planner_s << ' '
       << m.satisfiable << ' ' << m.lasso_ok << ' ' << (m.satisfiable ? m.cost : -1.0) << ' ' << m.runs << ' '
-      << m.search_limit << '\n';
+      << m.first_s << ' ' << m.search_limit << '\n';
   return out.str();
 }
 
@@ -400,7 +422,7 @@ std::optional<Measured> deserialise(const std::string& text) {
   std::istringstream in(text);
   Measured m;
   in >> m.triangles >> m.buchi_states >> m.product_states >> m.product_edges >> m.product_bytes >> m.system_s >>
-      m.product_s >> m.search_s >> m.planner_s >> m.satisfiable >> m.lasso_ok >> m.cost >> m.runs;
+      m.product_s >> m.search_s >> m.planner_s >> m.satisfiable >> m.lasso_ok >> m.cost >> m.runs >> m.first_s;
   if (!in) return std::nullopt;
   std::getline(in >> std::ws, m.search_limit);
   return m;
@@ -441,7 +463,8 @@ struct Outcome {
 
 /// Runs one case in a fresh process (fork, then exec of this program with --child) and reads
 /// its line back through a pipe; the child's peak resident set comes from wait4.
-Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost, unsigned timeout) {
+Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost, unsigned timeout,
+                     bool huge_pages) {
   Outcome outcome;
   int fd[2];
   if (pipe(fd) != 0) {
@@ -456,6 +479,12 @@ Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost
                       timeout_text = std::to_string(timeout);
     const char* argv[] = {"bench_plan", "--child", fd_text.c_str(), world_name(size.world), parameter.c_str(),
                           task.name.data(), cost_name(cost), timeout_text.c_str(), nullptr};
+    if (huge_pages) {
+      const char* tunables = std::getenv("GLIBC_TUNABLES");
+      std::string value(kThpTunable);
+      if (tunables != nullptr && *tunables != '\0') value = std::string(tunables) + ":" + value;
+      setenv("GLIBC_TUNABLES", value.c_str(), 1);
+    }
     execv("/proc/self/exe", const_cast<char* const*>(argv));
     _exit(127);
   }
@@ -491,6 +520,7 @@ struct Settings {
   bool length = true;
   unsigned timeout = 600;
   std::optional<std::string> csv;
+  bool huge_pages = true;  ///< --allocator thp
 };
 
 std::vector<std::string> split(std::string_view list) {
@@ -537,6 +567,11 @@ Settings parse_settings(const std::vector<std::string>& args) {
       s.csv = value();
     } else if (flag == "--timeout") {
       s.timeout = static_cast<unsigned>(parse_positive(flag, value()));
+    } else if (flag == "--allocator") {
+      const std::string& name = value();
+      if (name == "thp") s.huge_pages = true;
+      else if (name == "default") s.huge_pages = false;
+      else usage_error("--allocator: expected thp or default, not '" + name + "'");
     } else if (flag == "--tasks") {
       for (const std::string& name : split(value())) {
         const auto task = std::find_if(kTasks.begin(), kTasks.end(), [&](const Task& t) { return t.name == name; });
@@ -594,13 +629,13 @@ void print_table_header(const Task& task) {
   std::printf("\n### %.*s: `%.*s`\n\n", static_cast<int>(task.name.size()), task.name.data(),
               static_cast<int>(task.formula.size()), task.formula.data());
   std::printf("| world | cost | triangles | Büchi | product states | product edges | product MiB | D' ms | product ms "
-              "| search ms | total ms | Planner ms | Mstates/s | peak MiB | runs | plan cost |\n");
-  std::printf("|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
+              "| search ms | total ms | first ms | Planner ms | Mstates/s | peak MiB | runs | plan cost |\n");
+  std::printf("|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n");
 }
 
 void print_row(const WorldSize& size, pl::CostModel cost, const Outcome& o) {
   if (!o.measured) {
-    std::printf("| %s | %s | — | — | — | — | — | — | — | — | — | — | — | %s | — | %s |\n",
+    std::printf("| %s | %s | — | — | — | — | — | — | — | — | — | — | — | — | %s | — | %s |\n",
                 world_label(size).c_str(), cost_name(cost), fixed(o.peak_mib, 1).c_str(), o.failure.c_str());
     std::fflush(stdout);
     return;
@@ -608,7 +643,7 @@ void print_row(const WorldSize& size, pl::CostModel cost, const Outcome& o) {
   const Measured& m = *o.measured;
   if (!m.search_limit.empty()) {
     // What was measured before the search gave up; the message names the limit.
-    std::printf("| %s | %s | %zu | %zu | %zu | %zu | %s | %s | %s | > %s | — | — | — | %s | 1 | search limit: %s |\n",
+    std::printf("| %s | %s | %zu | %zu | %zu | %zu | %s | %s | %s | > %s | — | — | — | — | %s | 1 | search limit: %s |\n",
                 world_label(size).c_str(), cost_name(cost), m.triangles, m.buchi_states, m.product_states,
                 m.product_edges, fixed(static_cast<double>(m.product_bytes) / (1 << 20), 1).c_str(),
                 ms(m.system_s).c_str(), ms(m.product_s).c_str(), ms(m.search_s).c_str(), fixed(o.peak_mib, 1).c_str(),
@@ -620,11 +655,11 @@ void print_row(const WorldSize& size, pl::CostModel cost, const Outcome& o) {
                           : cost == pl::CostModel::Hops ? fixed(m.cost, 0)
                                                         : fixed(m.cost, 2);
   if (!m.lasso_ok) plan_cost += " (!)";
-  std::printf("| %s | %s | %zu | %zu | %zu | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %zu | %s |\n",
+  std::printf("| %s | %s | %zu | %zu | %zu | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %zu | %s |\n",
               world_label(size).c_str(), cost_name(cost), m.triangles, m.buchi_states, m.product_states,
               m.product_edges, fixed(static_cast<double>(m.product_bytes) / (1 << 20), 1).c_str(),
               ms(m.system_s).c_str(), ms(m.product_s).c_str(), ms(m.search_s).c_str(), ms(m.total()).c_str(),
-              ms(m.planner_s).c_str(), fixed(static_cast<double>(m.product_states) / m.total() / 1e6, 1).c_str(),
+              ms(m.first_s).c_str(), ms(m.planner_s).c_str(), fixed(static_cast<double>(m.product_states) / m.total() / 1e6, 1).c_str(),
               fixed(o.peak_mib, 1).c_str(), m.runs, plan_cost.c_str());
   std::fflush(stdout);
 }
@@ -654,7 +689,7 @@ void write_csv_row(CsvFile& csv, const WorldSize& size, const Task& task, pl::Co
                          count(&Measured::buchi_states), count(&Measured::product_states),
                          count(&Measured::product_edges), m != nullptr ? csv_number(m->product_s) : "",
                          searched ? csv_number(m->search_s) : "", searched ? csv_number(m->total()) : "",
-                         csv_number(o.peak_mib), csv_status(o)});
+                         csv_number(o.peak_mib), csv_status(o), searched ? csv_number(m->first_s) : ""});
   csv.row(row);
 }
 
@@ -673,9 +708,11 @@ void print_summary(const std::map<Key, Outcome>& results) {
   std::printf("\n### Targets (coverage `F a & F b & F c & F d`, cost hops)\n\n");
   if (const Measured* m = find(WorldKind::Grid, 100)) {
     std::printf("- 100 × 100 grid (%zu triangles, %zu Büchi states, %zu product states): product + search %s ms "
-                "(target < 20 ms: %s); with D' %s ms, Planner end to end %s ms.\n",
-                m->triangles, m->buchi_states, m->product_states, ms(m->product_plus_search()).c_str(),
-                m->product_plus_search() < 0.020 ? "met" : "MISSED", ms(m->total()).c_str(), ms(m->planner_s).c_str());
+                "(median of %zu runs; target < 20 ms: %s); with D' %s ms, Planner end to end %s ms; the first run "
+                "alone %s ms.\n",
+                m->triangles, m->buchi_states, m->product_states, ms(m->product_plus_search()).c_str(), m->runs,
+                m->product_plus_search() < 0.020 ? "met" : "MISSED", ms(m->total()).c_str(), ms(m->planner_s).c_str(),
+                ms(m->first_s).c_str());
   } else {
     std::printf("- 100 × 100 grid: not measured (raise --max-triangles to 20000).\n");
   }
@@ -712,15 +749,19 @@ int main(int argc, char** argv) {
   try {
     csv = tlmp::bench::open_csv(settings.csv, {"world", "size", "triangles", "task", "cost", "buchi_states",
                                                "product_states", "product_edges", "seconds_product",
-                                               "seconds_search", "seconds_total", "peak_mb", "status"});
+                                               "seconds_search", "seconds_total", "peak_mb", "status",
+                                               "seconds_first"});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_plan: error: %s\n", e.what());
     return 2;
   }
 
-  std::printf("bench_plan: times are medians over `runs` runs (5-31 runs under %.0f ms, 3 under 1 s); "
-              "Mstates/s = product states / total; peak = ru_maxrss of the case's own process.\n",
-              kRepeatBelowSeconds * 1e3);
+  std::printf("bench_plan: times are medians over `runs` runs after the first (5-31 runs, about 0.3 s, when "
+              "the first takes under 1 s; else the first run only); first = product + search of the first run "
+              "alone; Mstates/s = product states / total; peak = ru_maxrss of the case's own process; "
+              "allocator: %s.\n",
+              settings.huge_pages ? "glibc with transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)"
+                                  : "glibc's default");
   std::map<Key, Outcome> results;
   for (const Task* task : settings.tasks) {
     print_table_header(*task);
@@ -731,7 +772,7 @@ int main(int argc, char** argv) {
         if (size.nominal > settings.max_triangles) continue;
         for (const pl::CostModel cost : {pl::CostModel::Hops, pl::CostModel::Length}) {
           if (cost == pl::CostModel::Length && (!settings.length || size.nominal > kLengthUpTo)) continue;
-          Outcome outcome = run_isolated(size, *task, cost, settings.timeout);
+          Outcome outcome = run_isolated(size, *task, cost, settings.timeout, settings.huge_pages);
           print_row(size, cost, outcome);
           if (csv) {
             try {

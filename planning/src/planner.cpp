@@ -84,7 +84,7 @@ void set_length_costs(Plan& plan, double beta) {
 struct Search {
   au::LetteredSystem system;
   au::Product product;
-  au::Sccs sccs;
+  std::optional<au::Sccs> sccs;  ///< only when the policy needs them (au::needs_sccs)
   au::Policy policy;
   double seconds_product = 0;
   double seconds_search = 0;
@@ -99,8 +99,12 @@ Search run_search(const ab::Triangulation& t, const au::Buchi& b, const ab::Poin
   s.product = au::build_product(s.system, b, options.product);
   s.seconds_product = seconds_since(start);
   start = Clock::now();
-  s.sccs = au::strongly_connected_components(s.product.graph);
-  s.policy = au::feedback_policy(s.product, s.system, s.sccs, search_options(options));
+  if (au::needs_sccs(s.product)) {
+    s.sccs = au::strongly_connected_components(s.product.graph);
+    s.policy = au::feedback_policy(s.product, s.system, *s.sccs, search_options(options));
+  } else {
+    s.policy = au::halting_policy(s.product, s.system, search_options(options));
+  }
   s.seconds_search = seconds_since(start);
   return s;
 }
@@ -121,7 +125,7 @@ PlanStats stats_of(const ab::Triangulation& t, const au::Buchi& b, const Search&
   stats.product_states = s.product.num_states();
   stats.product_edges = s.product.num_edges();
   stats.halting_states = s.product.num_halting();
-  stats.sccs = s.sccs.count;
+  if (s.sccs) stats.sccs = s.sccs->count;
   stats.full_product_states = t.num_triangles() * b.num_states() + b.initial_states().size();
   stats.memory_bytes = s.product.memory_bytes() + policy_bytes(s.policy);
   stats.seconds_product = s.seconds_product;

@@ -596,6 +596,84 @@ TEST_CASE("policy and best lassos match the brute-force optimum on random produc
   CHECK(cycle_plans > 10);
 }
 
+TEST_CASE("the breadth-first pass of unit costs equals the bucket-queue pass",
+          "[product_search]") {
+  // With D's edge costs left implicit (unit) and integral goal values the backward pass runs
+  // breadth-first, level by level; with the same costs written out as 1.0 it runs on Dial's
+  // bucket queue. Values, own goals and the successors of the other states must agree (a
+  // goal's own cycle may differ between the cycle searches: BFS and Dijkstra break ties their
+  // own way among equally short cycles).
+  int compared = 0;
+  check_property("same values and ties on random unit-cost products", 400, [&] {
+    Instance x = random_instance();
+    if (x.kind != CostKind::Unit || x.options.beta == 0.5) return;  // integral goal values only
+    Instance y = x;
+    y.d.edge_cost.assign(y.d.graph.num_edges(), 1.0);
+    const Policy bfs = feedback_policy(x.a, x.d, x.sccs, x.options);
+    const Policy bucket = feedback_policy(y.a, y.d, y.sccs, y.options);
+    RC_ASSERT(bfs.cost == bucket.cost);
+    RC_ASSERT(bfs.own_cycle_cost == bucket.own_cycle_cost);
+    for (std::uint32_t p = 0; p < x.a.num_states(); ++p) {
+      if (bfs.own_cycle_cost[p] == kInf) RC_ASSERT(bfs.next[p] == bucket.next[p]);
+    }
+    ++compared;
+  });
+  CHECK(compared > 20);
+}
+
+TEST_CASE("needs_sccs and halting_policy", "[product_search]") {
+  SECTION("on random products: the same policy whenever every accepting state halts") {
+    int same = 0;
+    int refused = 0;
+    check_property("halting_policy agrees or refuses", 300, [&] {
+      const Instance x = random_instance();
+      bool lacks_loop = false;
+      for (std::uint32_t p = 0; p < x.a.num_states(); ++p) {
+        lacks_loop = lacks_loop || (x.a.accepting[p] && !x.a.halting[p] && x.a.system[p] != kStart);
+      }
+      RC_ASSERT(tlmp::automata::needs_sccs(x.a) == lacks_loop);
+      if (lacks_loop) {
+        RC_ASSERT_THROWS_AS(tlmp::automata::halting_policy(x.a, x.d, x.options),
+                            std::invalid_argument);
+        ++refused;
+        return;
+      }
+      const Policy with = feedback_policy(x.a, x.d, x.sccs, x.options);
+      const Policy without = tlmp::automata::halting_policy(x.a, x.d, x.options);
+      RC_ASSERT(with.cost == without.cost);
+      RC_ASSERT(with.next == without.next);
+      RC_ASSERT(with.own_cycle_cost == without.own_cycle_cost);
+      ++same;
+    });
+    CHECK(same > 20);
+    CHECK(refused > 20);
+  }
+  SECTION("on translated formulas: co-safe tasks need no SCCs, recurrences do") {
+    const Lts g = grid(6, 5);
+    Lts labelled = g;
+    labelled.labels.assign(30, {});
+    labelled.labels[0] = {"a"};
+    labelled.labels[29] = {"b"};
+    labelled.labels[5] = {"c"};
+    labelled.initial = {14};
+    for (const char* text : {"F a & F b & F c", "F(a & F b)", "F a & G !c", "!c U b"}) {
+      INFO(text);
+      const Plan p = plan(labelled, tlmp::logic::parse_formula_or_throw(text));
+      CHECK_FALSE(tlmp::automata::needs_sccs(p.a));
+      REQUIRE(p.lasso);
+      const Policy without = tlmp::automata::halting_policy(p.a, p.d);
+      CHECK(without.cost == p.policy.cost);
+      CHECK(without.next == p.policy.next);
+    }
+    for (const char* text : {"G F a & G F b", "G F a & G F b & G F c"}) {
+      INFO(text);
+      const Plan p = plan(labelled, tlmp::logic::parse_formula_or_throw(text));
+      CHECK(tlmp::automata::needs_sccs(p.a));
+      CHECK_THROWS_AS(tlmp::automata::halting_policy(p.a, p.d), std::invalid_argument);
+    }
+  }
+}
+
 TEST_CASE("hand-made products have the expected plans", "[product_search]") {
   SECTION("a cheap far cycle beats a near expensive halt") {
     // 0 → 1 (halting, halt cost 10); 0 → 2 → 3 → 2 with 3 accepting.

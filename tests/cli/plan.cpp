@@ -83,7 +83,8 @@ TEST_CASE("JSON output: sizes, the plan and its costs") {
   CHECK(j["product_states"].get<std::size_t>() > 0);
   CHECK(j["product_states"].get<std::size_t>() <= j["full_product_states"].get<std::size_t>());
   CHECK(j["full_product_states"] == j["triangles"].get<std::size_t>() * j["buchi_states"].get<std::size_t>() + 1);
-  CHECK(j["sccs"].get<std::size_t>() > 0);
+  // Every accepting state of F area1 & F area2 halts: the search needs no SCCs.
+  CHECK(j["sccs"].is_null());
   CHECK(j["memory_bytes"].get<std::size_t>() > 0);
   // The FTS edge count is the one `tlmp triangulate` reports for the same world.
   const Run tri = tlmp({"triangulate", "--json", room()});
@@ -114,6 +115,9 @@ TEST_CASE("the length model and beta") {
   const json length = plan_json({room(), "G F area1 & G F area2", "--cost", "length", "--beta", "2"});
   CHECK(length["cost_model"] == "length");
   CHECK(length["beta"] == 2.0);
+  // A recurrence has accepting states without the stutter loop: Tarjan's SCCs are reported.
+  CHECK(hops["sccs"].get<std::size_t>() > 0);
+  CHECK(length["sccs"].get<std::size_t>() > 0);
   CHECK(length["halts"] == false);
   CHECK(length["cost"].get<double>() ==
         Approx(length["prefix_cost"].get<double>() + 2 * length["cycle_cost"].get<double>()));

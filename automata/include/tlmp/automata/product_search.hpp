@@ -68,9 +68,23 @@ struct Policy {
 
 /// The policy: cycle costs of the goals (per accepting state, a shortest cycle back to it
 /// inside its SCC; Dijkstra, or breadth-first search for unit costs), then one multi-source
-/// backward Dijkstra from the goals. Deterministic: ties are broken by the smaller state id.
+/// backward Dijkstra from the goals (breadth-first, level by level, for unit costs with
+/// integral goal values: the hops model). Deterministic: ties are broken by the smaller state
+/// id.
 Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sccs,
                        const SearchOptions& options = {});
+
+/// Whether feedback_policy needs the SCCs of `a`: they only tell which accepting states lie on
+/// a cycle, so they are needed iff some accepting state other than Start has no stutter loop.
+/// When every accepting state halts (co-safe specifications such as coverage and sequencing,
+/// whose accepting states accept every letter forever) the goals are exactly the halting
+/// states, emptiness is reachability of one, and Tarjan's pass can be skipped.
+bool needs_sccs(const Product& a);
+
+/// feedback_policy for a product that does not need its SCCs (needs_sccs(a) is false), whose
+/// goals are therefore all halting states: the same policy as feedback_policy with any correct
+/// Sccs, without computing them. Throws std::invalid_argument when needs_sccs(a).
+Policy halting_policy(const Product& a, const LetteredSystem& d, const SearchOptions& options = {});
 
 /// The optimal lasso from the best initial state, or from `from` when given (replanning from
 /// (T(x), s) in Algorithm 3); nothing when no accepting lasso exists. It follows the policy to

@@ -52,7 +52,9 @@ struct PlanStats {
   std::size_t product_states = 0;      ///< reachable states of A (including (Start, s0))
   std::size_t product_edges = 0;
   std::size_t halting_states = 0;      ///< states with the stutter loop
-  std::size_t sccs = 0;
+  /// SCCs of the product (Tarjan), when the search needed them: not for a product whose
+  /// accepting states all halt (co-safe specifications), see automata::needs_sccs.
+  std::optional<std::size_t> sccs;
   std::size_t full_product_states = 0; ///< |Q| · |S| + |S0|: the count the paper reports
   std::size_t memory_bytes = 0;        ///< product + policy
   double seconds_product = 0;
