@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "graph_detail.hpp"
 #include "memory_hints.hpp"
 
 namespace tlmp::automata {
@@ -147,17 +148,24 @@ class Tarjan {
 
 CsrGraph reversed(const CsrGraph& g) {
   check_csr(g, "reversed");
+  return detail::reversed_unchecked(g);
+}
+
+CsrGraph detail::reversed_unchecked(const CsrGraph& g) {
   const std::size_t n = g.num_vertices();
   CsrGraph r;
-  // Counting sort by target: in-degrees, prefix sums, then sources in increasing order.
+  // Counting sort by target: in-degrees, prefix sums, then sources in increasing order. The
+  // offsets serve as the fill cursors (offsets[w] advances to w's end, which is offsets[w + 1]
+  // before the shift), so no second array is needed; one shift by a slot restores them.
   r.offsets.assign(n + 1, 0);
   for (std::uint32_t w : g.targets) ++r.offsets[w + 1];
   for (std::size_t v = 0; v < n; ++v) r.offsets[v + 1] += r.offsets[v];
   r.targets.resize(g.targets.size());
-  std::vector<std::uint32_t> fill(r.offsets.begin(), r.offsets.end() - 1);
   for (std::uint32_t v = 0; v < n; ++v) {
-    for (std::uint32_t w : g.successors(v)) r.targets[fill[w]++] = v;
+    for (std::uint32_t w : g.successors(v)) r.targets[r.offsets[w]++] = v;
   }
+  for (std::size_t v = n; v > 0; --v) r.offsets[v] = r.offsets[v - 1];
+  r.offsets[0] = 0;
   return r;
 }
 

@@ -292,18 +292,27 @@ class ProductBuilder {
   }
 
   /// F_A = Q' × F (Start states included), and the stutter loops of the sound Def. 6 rule.
+  /// Both flags depend only on (letter, Büchi state), so they are looked up in two small
+  /// tables rather than recomputed per product state.
   void set_flags() {
-    std::vector<std::vector<bool>> forever;
-    forever.reserve(d_.letters.size());
-    for (Valuation letter : d_.letters) forever.push_back(accepts_forever(b_, letter));
+    const std::size_t S = num_buchi_;
+    std::vector<std::uint8_t> accepting_state(S);
+    for (std::size_t s = 0; s < S; ++s) {
+      accepting_state[s] = b_.is_accepting(StateId(static_cast<std::uint32_t>(s))) ? 1 : 0;
+    }
+    std::vector<std::uint8_t> halts(d_.letters.size() * S);
+    for (std::size_t l = 0; l < d_.letters.size(); ++l) {
+      const std::vector<bool> forever = accepts_forever(b_, d_.letters[l]);
+      for (std::size_t s = 0; s < S; ++s) halts[l * S + s] = forever[s] ? 1 : 0;
+    }
     const std::size_t n = a_.system.size();
     a_.accepting.assign(n, false);
     a_.halting.assign(n, false);
     for (std::size_t p = 0; p < n; ++p) {
       const std::uint32_t q = a_.system[p];
       const std::uint32_t s = a_.buchi[p];
-      a_.accepting[p] = b_.is_accepting(StateId(s));
-      if (q != Product::kStart) a_.halting[p] = forever[d_.letter[q]][s];
+      if (accepting_state[s] != 0) a_.accepting[p] = true;
+      if (q != Product::kStart && halts[std::size_t{d_.letter[q]} * S + s] != 0) a_.halting[p] = true;
     }
   }
 

@@ -15,6 +15,8 @@
 
 #include "tlmp/automata/graph.hpp"
 
+#include "graph_detail.hpp"
+
 namespace tlmp::automata {
 
 namespace {
@@ -59,8 +61,14 @@ void check_product(const Product& a, const LetteredSystem& d) {
     bad_input("Product::graph has " + str(a.graph.num_vertices()) + " vertices but there are " +
               str(n) + " states");
   }
-  if (a.graph.offsets.empty() || a.graph.offsets.back() != a.graph.targets.size()) {
-    bad_input("Product::graph offsets do not end at the number of targets");
+  if (a.graph.offsets.empty() || a.graph.offsets.front() != 0 ||
+      a.graph.offsets.back() != a.graph.targets.size()) {
+    bad_input("Product::graph offsets do not run from 0 to the number of targets");
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    if (a.graph.offsets[p] > a.graph.offsets[p + 1]) {
+      bad_input("Product::graph offsets decrease at state " + str(p));
+    }
   }
   if (a.accepting.size() != n || a.halting.size() != n) {
     bad_input("Product::accepting and Product::halting must have one entry per state (" + str(n) +
@@ -436,7 +444,7 @@ template <class Queue>
 void backward_pass(const Product& a, const EdgeCosts& costs,
                    const std::vector<std::uint32_t>& goals, Queue queue, Policy& policy) {
   const std::size_t n = a.num_states();
-  const CsrGraph predecessors = reversed(a.graph);
+  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
   // Per-state flags as bits, which stay in cache where the per-state doubles do not. Start
   // states count as settled from the outset, so that one bit test per edge skips them too.
   std::vector<bool> settled(n, false);
@@ -498,7 +506,7 @@ bool fits_levels(const Product& a, const std::vector<std::uint32_t>& goals, cons
 void breadth_first_pass(const Product& a, const std::vector<std::uint32_t>& goals,
                         Policy& policy) {
   const std::size_t n = a.num_states();
-  const CsrGraph predecessors = reversed(a.graph);
+  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
   // level[v]: v's value so far (kNoLevel: none). Start states get 0, below any value offered,
   // so they are never relaxed; finish_start_states sets them.
   std::vector<std::uint32_t> level(n, kNoLevel);

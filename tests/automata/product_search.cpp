@@ -896,6 +896,24 @@ TEST_CASE("bad input gets a clear message", "[product_search]") {
   Plain into_start = x;
   into_start.a.system[0] = kStart;
   CHECK_THAT(message_of(into_start), Catch::Contains("enters the Start state 0"));
+  // Three states 0 → 1, 1 → 0, 2 → 1 written with offsets that go back (0, 2, 1, 3): the
+  // ends still match, so only the monotonicity check catches it.
+  Plain decreasing = plain({{1}, {0}, {1}}, {true, false, false}, {false, false, false}, {0});
+  decreasing.a.graph.offsets = {0, 2, 1, 3};
+  CHECK_THAT(message_of(decreasing), Catch::Contains("offsets decrease at state 1"));
+  Plain from_one = x;
+  from_one.a.graph.offsets.front() = 1;
+  CHECK_THAT(message_of(from_one), Catch::Contains("offsets do not run from 0"));
+  CHECK_THAT(
+      [&] {
+        try {
+          (void)tlmp::automata::halting_policy(decreasing.a, decreasing.d);
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+        return std::string("no exception");
+      }(),
+      Catch::Contains("offsets decrease at state 1"));
   SearchOptions bad_beta;
   bad_beta.beta = -1;
   CHECK_THAT(message_of(x, bad_beta), Catch::Contains("beta"));
