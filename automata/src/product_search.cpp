@@ -208,31 +208,51 @@ class EdgeCosts {
 
 // ---- shortest cycles through one goal ----
 
-/// The shortest cycle through a goal g inside g's SCC (any cycle through g stays in it):
-/// breadth-first with unit costs, else Dijkstra, both stopping as soon as no shorter cycle is
-/// possible. The dense scratch arrays are allocated once and reset only where a search wrote,
-/// so a search costs what it explores, not |A|.
-///
-/// Without `sccs` the search is not pruned to g's SCC and finds the same cycle: the states it
-/// explores in addition are downstream of the SCC, have no edge into it, so they are never the
-/// parent of a state of the SCC, and the order in which the SCC's states are settled is the same
-/// (the BFS queue order restricted to them, or the heap's total order on (distance, id)).
-class CycleSearch {
- public:
-  CycleSearch(const Product& a, const Sccs* sccs, const EdgeCosts& costs, std::size_t max_work)
-      : a_(a), sccs_(sccs), costs_(costs), max_work_(max_work) {}
+/// Per state, for the A* cycle searches: a lower bound on its distance to any cycle goal (the
+/// distance to the nearest one) and its SCC, side by side.
+struct GoalBound {
+  double distance;
+  std::uint32_t component;
+};
 
-  /// The cost of the shortest cycle through g (g must be on a cycle).
-  double run(std::uint32_t g) {
+/// Shortest paths of at least one edge from a state to a target (a cycle when they are the
+/// same state): breadth-first with unit costs, else Dijkstra, both stopping as soon as no
+/// shorter path is possible. The dense scratch arrays are allocated once and reset only where a
+/// search wrote, so a search costs what it explores, not |A|.
+///
+/// `sccs`, when given, prunes the search to the target's SCC (a cycle through g stays in it).
+/// `bounds`, when given, hold for every state a lower bound on its distance to the target — the
+/// distance to the nearest of all cycle goals, computed once (goal_bounds) — next to its SCC,
+/// and the search is A*
+/// on (distance + bound, id): with a consistent bound the first closing edge popped is optimal,
+/// and the states explored are those on near-optimal routes instead of every state closer than
+/// the cycle's length (on the benchmark grids 14 times fewer edge relaxations for
+/// `G F a & G F b & G F c`). States the bound marks infinite cannot reach the target.
+class PathSearch {
+ public:
+  PathSearch(const Product& a, const Sccs* sccs, const EdgeCosts& costs, std::size_t max_work,
+             const std::vector<GoalBound>* bounds = nullptr)
+      : a_(a), sccs_(sccs), costs_(costs), max_work_(max_work), bounds_(bounds) {}
+
+  /// The cost of a shortest path of at least one edge from `from` to `to` (+infinity when
+  /// there is none).
+  double run(std::uint32_t from, std::uint32_t to) {
     reset();
     if (dist_.empty()) {
       dist_.assign(a_.num_states(), kInfinity);
       parent_.assign(a_.num_states(), kNone);
     }
-    goal_ = g;
+    from_ = from;
+    to_ = to;
     closing_ = kNone;
-    visit(g, 0, kNone);
-    const double cost = costs_.unit() ? breadth_first() : dijkstra();
+    visit(from, 0, kNone);
+    if (bounds_ != nullptr) return a_star();
+    return costs_.unit() ? breadth_first() : dijkstra();
+  }
+
+  /// The cost of the shortest cycle through g (g must be on a cycle).
+  double cycle(std::uint32_t g) {
+    const double cost = run(g, g);
     if (closing_ == kNone) {
       throw std::logic_error("product search: no cycle through accepting state " + str(g) +
                              " although its SCC is non-trivial (Sccs do not match the graph?)");
@@ -240,20 +260,20 @@ class CycleSearch {
     return cost;
   }
 
-  /// After run(g): the state after g on the cycle (g itself for a self-loop).
+  /// After a cycle search from g: the state after g on the cycle (g itself for a self-loop).
   std::uint32_t first_step() const {
     std::uint32_t v = closing_;
-    while (v != goal_ && parent_[v] != goal_) v = parent_[v];
+    while (v != from_ && parent_[v] != from_) v = parent_[v];
     return v;
   }
 
-  /// After run(g): the cycle's states from g.
+  /// After a successful run: the path's states from `from` to the last one before `to`.
   std::vector<std::uint32_t> states() const {
-    std::vector<std::uint32_t> cycle;
-    for (std::uint32_t v = closing_; v != goal_; v = parent_[v]) cycle.push_back(v);
-    cycle.push_back(goal_);
-    std::reverse(cycle.begin(), cycle.end());
-    return cycle;
+    std::vector<std::uint32_t> path;
+    for (std::uint32_t v = closing_; v != from_; v = parent_[v]) path.push_back(v);
+    path.push_back(from_);
+    std::reverse(path.begin(), path.end());
+    return path;
   }
 
  private:
@@ -276,28 +296,28 @@ class CycleSearch {
     if (++work_ > max_work_) {
       throw SearchLimit(
           "product search: the cycle searches exceeded SearchOptions::max_cycle_work = " +
-          str(max_work_) + " edge relaxations (at accepting state " + str(goal_) +
+          str(max_work_) + " edge relaxations (at accepting state " + str(to_) +
           "); raise the limit or simplify the specification");
     }
   }
 
   bool in_scc(std::uint32_t v) const {
-    return sccs_ == nullptr || sccs_->component[v] == sccs_->component[goal_];
+    return sccs_ == nullptr || sccs_->component[v] == sccs_->component[to_];
   }
 
-  /// Unit costs: the first edge back to g found breadth-first closes a shortest cycle.
+  /// Unit costs: the first edge to `to` found breadth-first closes a shortest path.
   double breadth_first() {
     queue_.clear();
-    queue_.push_back(goal_);
+    queue_.push_back(from_);
     for (std::size_t head = 0; head < queue_.size(); ++head) {
       const std::uint32_t u = queue_[head];
       for (std::uint32_t v : a_.graph.successors(u)) {
         count_work();
-        if (v == goal_) {
+        if (v == to_) {
           closing_ = u;
           return dist_[u] + 1;
         }
-        if (dist_[v] == kInfinity && in_scc(v)) {
+        if (dist_[v] == kInfinity && v != from_ && in_scc(v)) {
           visit(v, dist_[u] + 1, u);
           queue_.push_back(v);
         }
@@ -308,34 +328,99 @@ class CycleSearch {
 
   double dijkstra() {
     heap_.clear();
-    push(0, goal_);
+    push(0, from_);
     double best = kInfinity;
     while (!heap_.empty()) {
       const auto [d, u] = pop();
-      if (d >= best) break;  // nonnegative costs: nothing later closes a cheaper cycle
+      if (d >= best) break;  // nonnegative costs: nothing later closes a cheaper path
       if (d > dist_[u]) continue;
-      for (std::uint32_t e = a_.graph.first_edge(u); e < a_.graph.end_edge(u); ++e) {
-        const std::uint32_t v = a_.graph.targets[e];
-        count_work();
-        if (!in_scc(v)) continue;
-        const double nd = d + costs_.system_edge(u, v);
-        if (v == goal_) {
-          if (nd < best) {
-            best = nd;
-            closing_ = u;
-          }
-        } else if (nd < dist_[v]) {
-          visit(v, nd, u);
-          push(nd, v);
-        }
-      }
+      relax_edges(u, d, best);
     }
     return best;
   }
 
-  /// A min-heap on (distance, id) kept across searches, so that a search allocates nothing.
-  void push(double d, std::uint32_t v) {
-    heap_.emplace_back(d, v);
+  /// Dijkstra on (distance + bound): the bound is consistent (a distance to a set holding the
+  /// target), so a popped key never exceeds the cost of a path closed through its state. With
+  /// unit costs the keys are integers and never decrease: a bucket per key replaces the heap
+  /// (whose logarithm otherwise costs more than the relaxations saved).
+  double a_star() {
+    const std::vector<GoalBound>& bounds = *bounds_;
+    const double first = bounds[from_].distance;
+    component_ = bounds[to_].component;
+    double best = kInfinity;
+    if (costs_.unit()) {
+      buckets_.reset(static_cast<std::uint64_t>(first));
+      buckets_.push(static_cast<std::uint64_t>(first), from_);
+      std::uint64_t f = 0;
+      std::uint32_t u = kNone;
+      while (buckets_.pop(f, u)) {
+        if (static_cast<double>(f) >= best) break;
+        if (static_cast<double>(f) != dist_[u] + bounds[u].distance) continue;  // stale
+        relax_a_star(u, dist_[u], best);
+      }
+      return best;
+    }
+    heap_.clear();
+    push(first, from_);
+    while (!heap_.empty()) {
+      const auto [f, u] = pop();
+      if (f >= best) break;
+      if (f != dist_[u] + bounds[u].distance) continue;  // a stale entry
+      relax_a_star(u, dist_[u], best);
+    }
+    return best;
+  }
+
+  /// relax_edges for A*: the SCC test and the bound come from one GoalBound (one memory
+  /// access: the search is bound by them); a state is queued only if its key stays below the
+  /// best path closed so far (an infinite bound: it cannot reach the target).
+  void relax_a_star(std::uint32_t u, double d, double& best) {
+    for (std::uint32_t e = a_.graph.first_edge(u); e < a_.graph.end_edge(u); ++e) {
+      const std::uint32_t v = a_.graph.targets[e];
+      count_work();
+      const GoalBound& bound = (*bounds_)[v];
+      if (bound.component != component_) continue;
+      const double nd = d + (costs_.unit() ? 1.0 : costs_.system_edge(u, v));
+      if (v == to_) {
+        if (nd < best) {
+          best = nd;
+          closing_ = u;
+        }
+      } else if (nd < dist_[v]) {
+        if (const double f = nd + bound.distance; f < best) {
+          visit(v, nd, u);
+          if (costs_.unit()) {
+            buckets_.push(static_cast<std::uint64_t>(f), v);
+          } else {
+            push(f, v);
+          }
+        }
+      }
+    }
+  }
+
+  /// Relaxes u's edges at distance d: an edge into `to` may close a cheaper path (`best`).
+  void relax_edges(std::uint32_t u, double d, double& best) {
+    for (std::uint32_t e = a_.graph.first_edge(u); e < a_.graph.end_edge(u); ++e) {
+      const std::uint32_t v = a_.graph.targets[e];
+      count_work();
+      if (!in_scc(v)) continue;
+      const double nd = d + (costs_.unit() ? 1.0 : costs_.system_edge(u, v));
+      if (v == to_) {
+        if (nd < best) {
+          best = nd;
+          closing_ = u;
+        }
+      } else if (v != from_ && nd < dist_[v]) {
+        visit(v, nd, u);
+        push(nd, v);
+      }
+    }
+  }
+
+  /// A min-heap on (key, id) kept across searches, so that a search allocates nothing.
+  void push(double key, std::uint32_t v) {
+    heap_.emplace_back(key, v);
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
   }
   std::pair<double, std::uint32_t> pop() {
@@ -345,19 +430,107 @@ class CycleSearch {
     return top;
   }
 
+  /// A* keys with unit costs: one LIFO bucket per integral key from the first one, popped in
+  /// increasing key order (keys pushed are never below the key last popped: the bound is
+  /// consistent); the buckets keep their capacity across searches.
+  class MonotoneBuckets {
+   public:
+    void reset(std::uint64_t first_key) {
+      for (std::size_t k = 0; k < used_; ++k) buckets_[k].clear();
+      base_ = first_key;
+      current_ = 0;
+      head_ = 0;
+      used_ = 0;
+    }
+    void push(std::uint64_t key, std::uint32_t v) {
+      const std::size_t k = key - base_;
+      if (k >= buckets_.size()) buckets_.resize(k + 1);
+      buckets_[k].push_back(v);
+      used_ = std::max(used_, k + 1);
+    }
+    bool pop(std::uint64_t& key, std::uint32_t& v) {
+      while (current_ < used_ && head_ == buckets_[current_].size()) {
+        ++current_;
+        head_ = 0;
+      }
+      if (current_ == used_) return false;
+      key = base_ + current_;
+      v = buckets_[current_][head_++];
+      return true;
+    }
+
+   private:
+    std::vector<std::vector<std::uint32_t>> buckets_;
+    std::uint64_t base_ = 0;
+    std::size_t current_ = 0;
+    std::size_t head_ = 0;  ///< the next item of the current bucket (FIFO)
+    std::size_t used_ = 0;
+  };
+
   const Product& a_;
   const Sccs* sccs_;
   const EdgeCosts& costs_;
   std::size_t max_work_;
+  const std::vector<GoalBound>* bounds_;
+  std::uint32_t component_ = kNone;  ///< the target's SCC (A*)
+  MonotoneBuckets buckets_;
   std::size_t work_ = 0;
-  std::uint32_t goal_ = kNone;
-  std::uint32_t closing_ = kNone;  ///< the last state of the cycle (its edge returns to g)
+  std::uint32_t from_ = kNone;
+  std::uint32_t to_ = kNone;
+  std::uint32_t closing_ = kNone;  ///< the last state of the path (its edge enters `to`)
   std::vector<double> dist_;
   std::vector<std::uint32_t> parent_;
   std::vector<std::uint32_t> touched_;
   std::vector<std::uint32_t> queue_;
   std::vector<std::pair<double, std::uint32_t>> heap_;
 };
+
+/// The A* bounds of the cycle searches: every state's distance to the nearest cycle goal (a
+/// multi-source backward search over all of them; +infinity where none is reachable), a lower
+/// bound on its distance to any one goal and consistent, being a distance; and its SCC.
+std::vector<GoalBound> goal_bounds(const Product& a, const Sccs& sccs,
+                                   const CsrGraph& predecessors, const EdgeCosts& costs,
+                                   const std::vector<std::uint32_t>& cycle_goals) {
+  std::vector<GoalBound> bounds(a.num_states());
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) bounds[p] = {kInfinity, sccs.component[p]};
+  if (costs.unit()) {
+    std::vector<std::uint32_t> queue;
+    queue.reserve(a.num_states());
+    for (std::uint32_t g : cycle_goals) {
+      bounds[g].distance = 0;
+      queue.push_back(g);
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t u = queue[head];
+      for (std::uint32_t v : predecessors.successors(u)) {
+        if (bounds[v].distance == kInfinity) {
+          bounds[v].distance = bounds[u].distance + 1;
+          queue.push_back(v);
+        }
+      }
+    }
+    return bounds;
+  }
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  for (std::uint32_t g : cycle_goals) {
+    bounds[g].distance = 0;
+    heap.emplace(0, g);
+  }
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > bounds[u].distance) continue;
+    for (std::uint32_t v : predecessors.successors(u)) {
+      const double nd = d + costs.edge(v, u);  // v may be a Start state: costs.edge prices it
+      if (nd < bounds[v].distance) {
+        bounds[v].distance = nd;
+        heap.emplace(nd, v);
+      }
+    }
+  }
+  return bounds;
+}
 
 // ---- the backward pass ----
 
@@ -441,10 +614,9 @@ class HeapQueue {
 /// its own value unless a path through another goal is strictly cheaper; among equally cheap
 /// successors the smaller id wins. Start states are left to finish_start_states.
 template <class Queue>
-void backward_pass(const Product& a, const EdgeCosts& costs,
+void backward_pass(const Product& a, const CsrGraph& predecessors, const EdgeCosts& costs,
                    const std::vector<std::uint32_t>& goals, Queue queue, Policy& policy) {
   const std::size_t n = a.num_states();
-  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
   // Per-state flags as bits, which stay in cache where the per-state doubles do not. Start
   // states count as settled from the outset, so that one bit test per edge skips them too.
   std::vector<bool> settled(n, false);
@@ -503,10 +675,9 @@ bool fits_levels(const Product& a, const std::vector<std::uint32_t>& goals, cons
   return most + static_cast<double>(a.num_states()) < static_cast<double>(kNoLevel);
 }
 
-void breadth_first_pass(const Product& a, const std::vector<std::uint32_t>& goals,
-                        Policy& policy) {
+void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
+                        const std::vector<std::uint32_t>& goals, Policy& policy) {
   const std::size_t n = a.num_states();
-  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
   // level[v]: v's value so far (kNoLevel: none). Start states get 0, below any value offered,
   // so they are never relaxed; finish_start_states sets them.
   std::vector<std::uint32_t> level(n, kNoLevel);
@@ -612,28 +783,35 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
   policy.cost.assign(n, kInfinity);
   policy.own_cycle_cost.assign(n, kInfinity);
 
+  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
   // The goals' own values V(g) = β × (halt cost, or shortest cycle cost).
-  CycleSearch cycles(a, sccs, costs, options.max_cycle_work);
+  std::vector<std::uint32_t> cycle_goals;
   for (std::uint32_t p = 0; p < n; ++p) {
     if (is_halting_goal(a, p)) {
       policy.own_cycle_cost[p] = costs.halt(p);
       policy.next[p] = p;
+      policy.cost[p] = options.beta * policy.own_cycle_cost[p];
     } else if (sccs != nullptr && is_cycle_goal(a, *sccs, p) && !is_start(a, p)) {
-      policy.own_cycle_cost[p] = cycles.run(p);
-      policy.next[p] = cycles.first_step();
-    } else {
-      continue;
+      cycle_goals.push_back(p);
     }
-    policy.cost[p] = options.beta * policy.own_cycle_cost[p];
+  }
+  if (!cycle_goals.empty()) {
+    const std::vector<GoalBound> bounds = goal_bounds(a, *sccs, predecessors, costs, cycle_goals);
+    PathSearch cycles(a, sccs, costs, options.max_cycle_work, &bounds);
+    for (std::uint32_t g : cycle_goals) {
+      policy.own_cycle_cost[g] = cycles.cycle(g);
+      policy.next[g] = cycles.first_step();
+      policy.cost[g] = options.beta * policy.own_cycle_cost[g];
+    }
   }
 
   const std::vector<std::uint32_t> goals = goals_by_value(a, policy);
   if (costs.unit() && bucket_queue_fits(a, costs, goals, policy) && fits_levels(a, goals, policy)) {
-    breadth_first_pass(a, goals, policy);
+    breadth_first_pass(a, predecessors, goals, policy);
   } else if (bucket_queue_fits(a, costs, goals, policy)) {
-    backward_pass(a, costs, goals, BucketQueue(costs.max_edge_cost()), policy);
+    backward_pass(a, predecessors, costs, goals, BucketQueue(costs.max_edge_cost()), policy);
   } else {
-    backward_pass(a, costs, goals, HeapQueue(), policy);
+    backward_pass(a, predecessors, costs, goals, HeapQueue(), policy);
   }
   finish_start_states(a, costs, policy);
   return policy;
@@ -708,11 +886,25 @@ std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d
     lasso.halts = true;
     lasso.cycle_cost = costs.halt(p);
   } else {
-    // Without the SCCs the search also explores states downstream of p's SCC, which never
-    // lead back to p: the cycle found is the one feedback_policy found (see CycleSearch).
-    CycleSearch search(a, nullptr, costs, options.max_cycle_work);
-    lasso.cycle_cost = search.run(p);
-    lasso.cycle = search.states();
+    // The cycle starts with the policy's step from p, the first step of the shortest cycle
+    // feedback_policy found, and returns by a shortest path: the same cost, whichever of the
+    // equally short returns the search picks.
+    const std::uint32_t first = policy.next[p];
+    if (first >= n) {
+      throw std::logic_error("best_lasso: goal " + str(p) + " has no step on its cycle");
+    }
+    lasso.cycle = {p};
+    lasso.cycle_cost = costs.edge(p, first);
+    if (first != p) {
+      PathSearch search(a, nullptr, costs, options.max_cycle_work);
+      const double back = search.run(first, p);
+      if (back == kInfinity) {
+        throw std::logic_error("best_lasso: the cycle of goal " + str(p) + " does not return");
+      }
+      const std::vector<std::uint32_t> path = search.states();
+      lasso.cycle.insert(lasso.cycle.end(), path.begin(), path.end());
+      lasso.cycle_cost += back;
+    }
   }
   lasso.cost = lasso.prefix_cost + options.beta * lasso.cycle_cost;
   return lasso;
