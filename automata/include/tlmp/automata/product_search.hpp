@@ -67,7 +67,8 @@ struct Policy {
 };
 
 /// The policy: cycle costs of the goals (per accepting state, a shortest cycle back to it
-/// inside its SCC; Dijkstra, or breadth-first search for unit costs), then one multi-source
+/// inside its SCC, found by A* with the distance to the nearest such state as the bound), then
+/// one multi-source
 /// backward Dijkstra from the goals (breadth-first, level by level, for unit costs with
 /// integral goal values: the hops model). Deterministic: ties are broken by the smaller state
 /// id.
@@ -88,7 +89,8 @@ Policy halting_policy(const Product& a, const LetteredSystem& d, const SearchOpt
 
 /// The optimal lasso from the best initial state, or from `from` when given (replanning from
 /// (T(x), s) in Algorithm 3); nothing when no accepting lasso exists. It follows the policy to
-/// the goal and reconstructs the goal's cycle.
+/// the goal and reconstructs the goal's cycle: the policy's step from the goal, then a shortest
+/// path back (one search, of at most max_cycle_work edge relaxations).
 std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d,
                                        const Policy& policy, const SearchOptions& options = {},
                                        std::optional<std::uint32_t> from = std::nullopt);
