@@ -159,24 +159,6 @@ std::string spot_guard(Cube c, const std::vector<std::string>& names) {
   return out;
 }
 
-logic::ParseError error_at(std::string_view text, std::size_t offset, std::string message) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1;
-  std::size_t line_begin = 0;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_begin = i + 1;
-    }
-  }
-  std::size_t line_end = text.find('\n', line_begin);
-  if (line_end == std::string_view::npos) line_end = text.size();
-  std::string_view source_line = text.substr(line_begin, line_end - line_begin);
-  if (source_line.ends_with('\r')) source_line.remove_suffix(1);  // CRLF input
-  return logic::ParseError{line, offset - line_begin + 1, std::move(message),
-                           std::string(source_line)};
-}
-
 bool is_identifier(std::string_view name) {
   auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
   auto digit = [](char c) { return c >= '0' && c <= '9'; };

@@ -695,7 +695,7 @@ ReadResult read_hoa(std::string_view text) {
   try {
     return HoaReader(text).read();
   } catch (const ReadFailure& failure) {
-    return detail::error_at(text, failure.offset, failure.message);
+    return logic::parse_error_at(text, failure.offset, failure.message);
   }
 }
 

@@ -626,7 +626,7 @@ ReadResult read_never_claim(std::string_view text) {
   try {
     return NeverReader(text).read();
   } catch (const ReadFailure& failure) {
-    return detail::error_at(text, failure.offset, failure.message);
+    return logic::parse_error_at(text, failure.offset, failure.message);
   }
 }
 

@@ -17,10 +17,6 @@ struct ReadFailure {
   std::string message;
 };
 
-/// The error at byte `offset` of `text` (offset == text.size() is the end of the input):
-/// 1-based line and byte column, and the line's text without its newline or a trailing CR.
-logic::ParseError error_at(std::string_view text, std::size_t offset, std::string message);
-
 /// [a-zA-Z_][a-zA-Z0-9_]*: a name SPIN, Promela and the LTL parser read without quotes.
 bool is_identifier(std::string_view name);
 

@@ -1,5 +1,7 @@
 #include "tlmp/logic/parse.hpp"
 
+#include "tlmp/core/text_line.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -281,21 +283,6 @@ class Lexer {
 // ---- parser ----
 
 /// Line (1-based), and start and end of that line, of a byte offset.
-struct LineOf {
-  std::size_t line;
-  std::size_t begin;
-  std::size_t end;
-};
-
-LineOf line_of(std::string_view text, std::size_t offset) {
-  std::string_view before = text.substr(0, offset);
-  std::size_t line = 1 + static_cast<std::size_t>(std::ranges::count(before, '\n'));
-  std::size_t newline = before.rfind('\n');
-  std::size_t begin = newline == std::string_view::npos ? 0 : newline + 1;
-  std::size_t end = text.find('\n', begin);
-  return LineOf{line, begin, end == std::string_view::npos ? text.size() : end};
-}
-
 /// Binding strength of the binary operators, loosest first (parse.hpp's grammar).
 enum class Level : std::uint8_t { Equiv, Implies, Or, And, Temporal };
 constexpr Level kTightestLevel = Level::Temporal;
@@ -505,9 +492,9 @@ class Parser {
 
   /// "column N", or "line L, column N" when `offset` is on another line than `from`.
   std::string where(std::size_t offset, std::size_t from) const {
-    LineOf target = line_of(text_, offset);
+    const core::TextLine target = core::line_at(text_, offset);
     std::string column = "column " + std::to_string(offset - target.begin + 1);
-    if (target.line == line_of(text_, from).line) return column;
+    if (target.line == core::line_at(text_, from).line) return column;
     return "line " + std::to_string(target.line) + ", " + column;
   }
 
@@ -540,14 +527,15 @@ class Parser {
   bool after_operand_ = false;
 };
 
-ParseError error_at(std::string_view text, std::size_t offset, std::string message) {
-  LineOf l = line_of(text, offset);
+}  // namespace
+
+ParseError parse_error_at(std::string_view text, std::size_t offset, std::string message) {
+  const core::TextLine l = core::line_at(text, offset);
   std::string_view source_line = text.substr(l.begin, l.end - l.begin);
   if (source_line.ends_with('\r')) source_line.remove_suffix(1);  // CRLF input
-  return ParseError{l.line, offset - l.begin + 1, std::move(message), std::string(source_line)};
+  return ParseError{l.line, std::min(offset, text.size()) - l.begin + 1, std::move(message),
+                    std::string(source_line)};
 }
-
-}  // namespace
 
 std::string ParseError::caret_lines() const {
   std::string out = source_line;
@@ -575,7 +563,7 @@ ParseResult parse_formula(std::string_view text, const ParseOptions& options) {
   try {
     return Parser(text, options).parse();
   } catch (const SyntaxError& e) {
-    return error_at(text, e.offset, e.message);
+    return parse_error_at(text, e.offset, e.message);
   }
 }
 

@@ -159,23 +159,6 @@ struct WordSyntaxError {
   std::string message;
 };
 
-ParseError error_at(std::string_view text, const WordSyntaxError& e) {
-  ParseError error;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < e.offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++error.line;
-      line_start = i + 1;
-    }
-  }
-  std::size_t line_end = text.find('\n', line_start);
-  if (line_end == std::string_view::npos) line_end = text.size();
-  error.column = e.offset - line_start + 1;
-  error.message = e.message;
-  error.source_line = std::string(text.substr(line_start, line_end - line_start));
-  return error;
-}
-
 /// Recursive descent over: word ::= (letter ';')* '(' letter (';' letter)* ')'.
 class WordParser {
  public:
@@ -282,7 +265,7 @@ std::variant<LassoWord, ParseError> parse_lasso_word(std::string_view text) {
   try {
     return WordParser(text).word();
   } catch (const WordSyntaxError& e) {
-    return error_at(text, e);
+    return parse_error_at(text, e.offset, e.message);
   }
 }
 

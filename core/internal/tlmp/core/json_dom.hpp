@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "tlmp/core/text_line.hpp"
+
 namespace tlmp::core::json {
 
 using Json = nlohmann::json;
@@ -26,19 +28,6 @@ inline std::string element_path(std::string_view path, std::size_t index) {
   return std::string(path) + "[" + std::to_string(index) + "]";
 }
 
-/// 1-based line and column (in bytes) of a byte offset.
-inline std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  return {line, offset - line_start + 1};
-}
 
 /// nlohmann's message without its "[json.exception…] parse error at line L, column C: "
 /// prefix (we print our own position).
@@ -197,9 +186,10 @@ Json parse_strict(std::string_view text, std::string_view source) {
   if (!builder.duplicate().empty()) {
     throw Error(std::string(source) + ": " + builder.duplicate() + ": field given twice");
   }
-  const auto [line, column] = line_and_column(text, builder.error_offset());
-  throw Error(std::string(source) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-              builder.error());
+  const std::size_t offset = std::min(builder.error_offset(), text.size());
+  const TextLine at = line_at(text, offset);
+  throw Error(std::string(source) + ":" + std::to_string(at.line) + ":" +
+              std::to_string(offset - at.begin + 1) + ": " + builder.error());
 }
 
 }  // namespace tlmp::core::json

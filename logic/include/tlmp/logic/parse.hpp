@@ -43,6 +43,10 @@ struct ParseError {
   std::string caret_lines() const;
 };
 
+/// The error `message` at byte `offset` of `text`: its line, column and source line (without a
+/// CRLF's carriage return). Shared by every parser of text input (formulas, words, automata).
+ParseError parse_error_at(std::string_view text, std::size_t offset, std::string message);
+
 struct ParseOptions {
   /// Deeper nesting (parentheses, prefix operators, right-nested binary operators) is an error
   /// at the position where the limit is crossed, rather than a stack overflow.
