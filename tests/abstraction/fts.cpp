@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "tlmp/abstraction/fts.hpp"
@@ -230,7 +231,17 @@ TEST_CASE("random meshes of a room: the FTS matches the brute-force shared edges
     const Workspace w = room(rect(0, 0, 10, 8), {rect(2, 2, 4, 4)}, regions);
     MeshOptions options;
     options.max_area = *rc::gen::inRange(5, 200) / 100.0;
-    const Triangulation t = triangulate(w, options);
+    // Region edges a few tenths apart can make Delaunay refinement run on; triangulate stops
+    // it at its vertex limit with a TriangulationError (tested in triangulation.cpp). Such a
+    // draw says nothing about the FTS: it is discarded, and RapidCheck fails the property if
+    // discards outnumber the cases it checked.
+    std::optional<Triangulation> mesh;
+    try {
+      mesh = triangulate(w, options);
+    } catch (const TriangulationError& e) {
+      RC_DISCARD(e.what());
+    }
+    const Triangulation& t = *mesh;
     const Fts fts(t);
     check_fts(t, fts);
     RC_ASSERT(fts.num_components() == 1u);
