@@ -1,6 +1,7 @@
 #include "tlmp/automata/product.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 #include <new>
 #include <span>
@@ -36,9 +37,10 @@ namespace {
 
 constexpr std::uint32_t kNone = Product::kNone;
 
-/// The dense index holds one uint32 per (q, s): beyond this many entries (16 GB) it is not a
-/// sensible data structure any more, whatever the machine.
-constexpr std::uint64_t kMaxIndexEntries = 4'000'000'000;
+/// The pair index keys (q, s) by 32-bit integers (PairIndex).
+constexpr std::uint64_t kMaxKeys = std::uint64_t{1} << 32;
+/// The breadth-first queue of `explore` reserves at most this many entries up front.
+constexpr std::size_t kMaxReserve = std::size_t{1} << 26;
 
 std::string sizes_of(std::size_t system_states, std::size_t buchi_states) {
   return "|Q| = " + std::to_string(system_states) + " system states, |S| = " +
@@ -150,35 +152,39 @@ SystemSteps system_steps(const LetteredSystem& d) {
   return out;
 }
 
-/// The |Q| · |S| index, all kNone, or ProductLimit when it cannot sensibly be held.
-std::vector<std::uint32_t> dense_index(std::size_t system_states, std::size_t buchi_states) {
-  const std::uint64_t entries =
+/// The key space of the pair index: |Q| << shift keys, which must fit 32-bit keys and a
+/// bitset of half the physical memory; ProductLimit otherwise.
+unsigned pair_shift(std::size_t system_states, std::size_t buchi_states) {
+  const unsigned shift =
+      buchi_states <= 1 ? 0u : static_cast<unsigned>(std::bit_width(buchi_states - 1));
+  const std::uint64_t pairs =
       static_cast<std::uint64_t>(system_states) * static_cast<std::uint64_t>(buchi_states);
-  const std::uint64_t bytes = entries * sizeof(std::uint32_t);
+  const std::uint64_t keys = static_cast<std::uint64_t>(system_states) << shift;
   const std::uint64_t memory = physical_memory_bytes();
-  if (entries > kMaxIndexEntries || (memory != 0 && bytes > memory / 2)) {
+  if (keys > kMaxKeys || (memory != 0 && keys / 8 > memory / 2)) {
     std::ostringstream message;
-    message << "build_product: the dense |Q| × |S| index would have " << entries
-            << " entries (" << bytes / (1024 * 1024) << " MiB), more than "
-            << (entries > kMaxIndexEntries ? "the 4e9 entries it supports"
-                                           : "half of the physical memory")
+    message << "build_product: the (q, s) pair index would span |Q| · 2^" << shift << " = "
+            << keys << " keys for " << pairs << " pairs, more than "
+            << (keys > kMaxKeys ? "the 2^32 keys it supports" : "half of the physical memory")
             << "; " << sizes_of(system_states, buchi_states);
     throw ProductLimit(message.str());
   }
-  try {
-    std::vector<std::uint32_t> index;
-    index.reserve(static_cast<std::size_t>(entries));
-    advise_huge_pages(index);
-    index.assign(static_cast<std::size_t>(entries), kNone);
-    return index;
-  } catch (const std::bad_alloc&) {
-    throw ProductLimit("build_product: cannot allocate the dense |Q| × |S| index (" +
-                       std::to_string(bytes / (1024 * 1024)) + " MiB); " +
-                       sizes_of(system_states, buchi_states));
-  }
+  return shift;
 }
 
-/// Breadth-first construction of the reachable product; the state vectors are the queue.
+/// emit's pair ids are popcounts: on x86-64 it is compiled twice, with the POPCNT instruction
+/// and without (for the rare CPUs that lack it; the loader picks one), since the baseline ISA
+/// makes std::popcount a library call that costs a fifth of the pass.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define TLMP_POPCNT_CLONES __attribute__((target_clones("popcnt", "default")))
+#else
+#define TLMP_POPCNT_CLONES
+#endif
+
+/// Two passes over the reachable product (build_product): `explore` marks the reachable pairs
+/// breadth-first and counts the edges; `emit` numbers the states and writes their edges and
+/// flags, in id order. Both generate a state's successors the same way (`for_each_successor`);
+/// generating them twice costs less than the random reads of a |Q| × |S| id index would.
 class ProductBuilder {
  public:
   ProductBuilder(const LetteredSystem& d, const Buchi& b, const ProductOptions& options)
@@ -190,130 +196,169 @@ class ProductBuilder {
         steps_(system_steps(d)) {
     a_.system_states = d.graph.num_vertices();
     a_.buchi_states = b.num_states();
-    a_.index = dense_index(a_.system_states, a_.buchi_states);
-    reserve();
+    a_.pairs.shift = pair_shift(a_.system_states, a_.buchi_states);
   }
 
   Product run() {
     add_start_states();
-    for (std::uint32_t p = 0; p < a_.system.size(); ++p) expand(p);
-    shrink_unused();
-    set_flags();
+    explore();
+    number_pairs();
+    emit();
     return std::move(a_);
   }
 
  private:
-  /// Reserves for every pair that could be reached (up to a cap), so that large products
-  /// never regrow and copy: untouched capacity costs address space, not memory, and
-  /// `shrink_unused` returns it when the reachable part turns out much smaller.
-  void reserve() {
-    constexpr std::size_t kMaxReserve = std::size_t{1} << 26;
-    const std::size_t pairs = a_.system_states * a_.buchi_states + a_.buchi_states;
-    const std::size_t states = std::min({pairs, max_states_ + 1, kMaxReserve});
-    a_.system.reserve(states);
-    a_.buchi.reserve(states);
-    a_.graph.offsets.reserve(states + 1);
-    // Edges per state ≈ D's mean out-degree × B's mean successors per letter (an
-    // overestimate when B's choices are not all reachable; growth covers the other case).
-    const double d_degree = a_.system_states == 0
-                                ? 0.0
-                                : static_cast<double>(steps_.steps.size()) / a_.system_states;
-    const double b_degree =
-        successors_.num_vertices() == 0
-            ? 0.0
-            : static_cast<double>(successors_.num_edges()) / successors_.num_vertices();
-    const double edges = static_cast<double>(states) * d_degree * b_degree + 16;
-    a_.graph.targets.reserve(static_cast<std::size_t>(std::min(edges, 4.0 * kMaxReserve)));
-    advise_huge_pages(a_.system);
-    advise_huge_pages(a_.buchi);
-    advise_huge_pages(a_.graph.offsets);
-    advise_huge_pages(a_.graph.targets);
-  }
-
-  /// Gives back reserved capacity when less than half of it was used (cheap then: the copy
-  /// is of the small used part).
-  void shrink_unused() {
-    auto shrink = [](auto& v) {
-      if (v.size() < v.capacity() / 2) v.shrink_to_fit();
-    };
-    shrink(a_.system);
-    shrink(a_.buchi);
-    shrink(a_.graph.offsets);
-    shrink(a_.graph.targets);
-  }
-
-  std::uint32_t add_state(std::uint32_t q, std::uint32_t s) {
-    if (a_.system.size() >= max_states_) {
-      std::ostringstream message;
-      message << "build_product: the product automaton D' × B has more than " << max_states_
-              << " reachable states (reached " << a_.system.size() + 1
-              << ", the limit ProductOptions::max_states is " << max_states_ << "); "
-              << sizes_of(a_.system_states, a_.buchi_states);
-      throw ProductLimit(message.str());
-    }
-    a_.system.push_back(q);
-    a_.buchi.push_back(s);
-    return static_cast<std::uint32_t>(a_.system.size() - 1);
-  }
-
   /// (Start, s0) for each distinct initial s0 of B: A's initial states (Def. 5: Q'_0 × S_0).
   void add_start_states() {
     std::vector<bool> seen(num_buchi_, false);
     for (StateId s0 : b_.initial_states()) {
       if (seen[s0.index()]) continue;
       seen[s0.index()] = true;
-      a_.initial.push_back(add_state(Product::kStart, s0.value()));
+      count_state();
+      start_buchi_.push_back(s0.value());
     }
   }
 
   std::uint32_t start_row() const { return static_cast<std::uint32_t>(a_.system_states); }
 
-  /// Appends p's edges: (q, s) → (q', s') for q →_D' q' and s → s' on h(q') (Def. 5).
-  void expand(std::uint32_t p) {
-    const std::uint32_t q = a_.system[p];
-    const std::uint32_t s = a_.buchi[p];
-    const std::uint32_t row_q = q == Product::kStart ? start_row() : q;
+  /// f(q', s') for each edge (q, s) → (q', s') of A: q →_D' q' and s → s' on h(q') (Def. 5);
+  /// `row` is q's row of steps_ (start_row() for Start).
+  template <class F>
+  void for_each_successor(std::uint32_t row_q, std::uint32_t s, F&& f) const {
     for (const Step step : steps_.of(row_q)) {
       const std::size_t row = std::size_t{step.letter} * num_buchi_ + s;
-      const std::size_t base = std::size_t{step.target} * num_buchi_;
       const std::uint32_t end = successors_.offsets[row + 1];
       for (std::uint32_t e = successors_.offsets[row]; e < end; ++e) {
-        const std::uint32_t s2 = successors_.targets[e];
-        std::uint32_t& slot = a_.index[base + s2];
-        if (slot == kNone) slot = add_state(step.target, s2);
-        a_.graph.targets.push_back(slot);
+        f(step.target, successors_.targets[e]);
       }
     }
-    if (a_.graph.targets.size() > std::numeric_limits<std::uint32_t>::max()) {
+  }
+
+  /// One more reachable state, or ProductLimit beyond max_states.
+  void count_state() {
+    if (states_ >= max_states_) {
+      std::ostringstream message;
+      message << "build_product: the product automaton D' × B has more than " << max_states_
+              << " reachable states (reached " << states_ + 1
+              << ", the limit ProductOptions::max_states is " << max_states_ << "); "
+              << sizes_of(a_.system_states, a_.buchi_states);
+      throw ProductLimit(message.str());
+    }
+    ++states_;
+  }
+
+  /// Pass 1: the reachable pairs, breadth-first from the Start states, into pairs.bits; the
+  /// edges are counted on the way.
+  void explore() {
+    const unsigned shift = a_.pairs.shift;
+    const std::uint64_t keys = std::uint64_t{a_.system_states} << shift;
+    a_.pairs.bits.reserve(static_cast<std::size_t>((keys + 63) / 64));
+    advise_huge_pages(a_.pairs.bits);
+    a_.pairs.bits.assign(static_cast<std::size_t>((keys + 63) / 64), 0);
+    std::uint64_t* const bits = a_.pairs.bits.data();
+    std::vector<std::uint32_t> queue;  // keys: they fit 32 bits (pair_shift)
+    queue.reserve(std::min<std::size_t>({static_cast<std::size_t>(keys), max_states_, kMaxReserve}));
+    std::uint64_t edges = 0;
+    const auto reach = [&](std::uint32_t q2, std::uint32_t s2) {
+      ++edges;
+      const std::uint32_t k = (q2 << shift) | s2;
+      std::uint64_t& word = bits[k >> 6];
+      const std::uint64_t bit = std::uint64_t{1} << (k & 63);
+      if ((word & bit) != 0) return;
+      count_state();
+      word |= bit;
+      queue.push_back(k);
+    };
+    for (const std::uint32_t s0 : start_buchi_) for_each_successor(start_row(), s0, reach);
+    const std::uint32_t mask = (std::uint32_t{1} << shift) - 1;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t k = queue[head];
+      for_each_successor(k >> shift, k & mask, reach);
+    }
+    if (edges > std::numeric_limits<std::uint32_t>::max()) {
       throw ProductLimit("build_product: the product automaton has more than 2^32 - 1 edges; " +
                          sizes_of(a_.system_states, a_.buchi_states));
     }
-    a_.graph.offsets.push_back(static_cast<std::uint32_t>(a_.graph.targets.size()));
+    edges_ = static_cast<std::size_t>(edges);
   }
 
-  /// F_A = Q' × F (Start states included), and the stutter loops of the sound Def. 6 rule.
-  /// Both flags depend only on (letter, Büchi state), so they are looked up in two small
-  /// tables rather than recomputed per product state.
-  void set_flags() {
-    const std::size_t S = num_buchi_;
-    std::vector<std::uint8_t> accepting_state(S);
-    for (std::size_t s = 0; s < S; ++s) {
-      accepting_state[s] = b_.is_accepting(StateId(static_cast<std::uint32_t>(s))) ? 1 : 0;
+  /// The ids: the Start states first, then the reachable pairs by key (rank in pairs.bits).
+  void number_pairs() {
+    PairIndex& pairs = a_.pairs;
+    pairs.first_id.resize(pairs.bits.size());
+    auto next = static_cast<std::uint32_t>(start_buchi_.size());
+    for (std::size_t w = 0; w < pairs.bits.size(); ++w) {
+      pairs.first_id[w] = next;
+      next += static_cast<std::uint32_t>(std::popcount(pairs.bits[w]));
     }
-    std::vector<std::uint8_t> halts(d_.letters.size() * S);
-    for (std::size_t l = 0; l < d_.letters.size(); ++l) {
-      const std::vector<bool> forever = accepts_forever(b_, d_.letters[l]);
-      for (std::size_t s = 0; s < S; ++s) halts[l * S + s] = forever[s] ? 1 : 0;
-    }
-    const std::size_t n = a_.system.size();
+  }
+
+  /// Pass 2: every state in id order, with its edges (CSR) and its flags — F_A = Q' × F (Start
+  /// states included) and the stutter loops of the sound Def. 6 rule, which depend only on
+  /// (letter, Büchi state) and are looked up in two small tables.
+  TLMP_POPCNT_CLONES void emit() {
+    const std::size_t n = states_;
+    allocate(a_.system, n);
+    allocate(a_.buchi, n);
+    allocate(a_.graph.offsets, n + 1);
+    allocate(a_.graph.targets, edges_);
     a_.accepting.assign(n, false);
     a_.halting.assign(n, false);
-    for (std::size_t p = 0; p < n; ++p) {
-      const std::uint32_t q = a_.system[p];
-      const std::uint32_t s = a_.buchi[p];
-      if (accepting_state[s] != 0) a_.accepting[p] = true;
-      if (q != Product::kStart && halts[std::size_t{d_.letter[q]} * S + s] != 0) a_.halting[p] = true;
+    const std::vector<std::uint8_t> accepting = accepting_states();
+    const std::vector<std::uint8_t> halts = halting_table();
+    const PairIndex& pairs = a_.pairs;
+    const unsigned shift = pairs.shift;
+    std::uint32_t* target = a_.graph.targets.data();
+    std::uint32_t* const targets = target;
+    const auto write = [&](std::uint32_t q2, std::uint32_t s2) {
+      *target++ = pairs.id(PairIndex::key(q2, s2, shift));
+    };
+    std::uint32_t p = 0;
+    a_.graph.offsets[0] = 0;
+    const auto add = [&](std::uint32_t q, std::uint32_t s, std::uint32_t row) {
+      a_.system[p] = q;
+      a_.buchi[p] = s;
+      if (accepting[s] != 0) a_.accepting[p] = true;
+      if (q != Product::kStart && halts[std::size_t{d_.letter[q]} * num_buchi_ + s] != 0) {
+        a_.halting[p] = true;
+      }
+      for_each_successor(row, s, write);
+      a_.graph.offsets[++p] = static_cast<std::uint32_t>(target - targets);
+    };
+    for (const std::uint32_t s0 : start_buchi_) {
+      a_.initial.push_back(p);
+      add(Product::kStart, s0, start_row());
     }
+    for (std::size_t w = 0; w < pairs.bits.size(); ++w) {
+      for (std::uint64_t bits = pairs.bits[w]; bits != 0; bits &= bits - 1) {
+        const std::uint64_t k = w * 64 + static_cast<unsigned>(std::countr_zero(bits));
+        const auto q = static_cast<std::uint32_t>(k >> shift);
+        add(q, static_cast<std::uint32_t>(k & ((std::uint64_t{1} << shift) - 1)), q);
+      }
+    }
+  }
+
+  /// v sized n without a copy or a regrowth (huge pages for the large ones).
+  static void allocate(std::vector<std::uint32_t>& v, std::size_t n) {
+    v.reserve(n);
+    advise_huge_pages(v);
+    v.resize(n);
+  }
+
+  std::vector<std::uint8_t> accepting_states() const {
+    std::vector<std::uint8_t> accepting(num_buchi_);
+    for (std::uint32_t s = 0; s < num_buchi_; ++s) accepting[s] = b_.is_accepting(StateId(s)) ? 1 : 0;
+    return accepting;
+  }
+
+  /// halts[letter · |S| + s]: B accepts letter^ω from s.
+  std::vector<std::uint8_t> halting_table() const {
+    std::vector<std::uint8_t> halts(d_.letters.size() * num_buchi_);
+    for (std::size_t l = 0; l < d_.letters.size(); ++l) {
+      const std::vector<bool> forever = accepts_forever(b_, d_.letters[l]);
+      for (std::size_t s = 0; s < num_buchi_; ++s) halts[l * num_buchi_ + s] = forever[s] ? 1 : 0;
+    }
+    return halts;
   }
 
   const LetteredSystem& d_;
@@ -322,9 +367,11 @@ class ProductBuilder {
   const std::size_t max_states_;
   const CsrGraph successors_;
   const SystemSteps steps_;
+  std::vector<std::uint32_t> start_buchi_;  ///< s0 of each Start state, by id
+  std::size_t states_ = 0;
+  std::size_t edges_ = 0;
   Product a_;
 };
-
 }  // namespace
 
 std::size_t Product::num_halting() const {
@@ -338,16 +385,17 @@ std::optional<std::uint32_t> Product::find(std::uint32_t q, StateId s) const {
                             std::to_string(system_states) + ") and a Büchi state (< " +
                             std::to_string(buchi_states) + "); Start states are not indexed");
   }
-  const std::uint32_t p = index[std::size_t{q} * buchi_states + s.index()];
-  if (p == kNone) return std::nullopt;
-  return p;
+  const std::uint64_t key = PairIndex::key(q, s.value(), pairs.shift);
+  if (!pairs.contains(key)) return std::nullopt;
+  return pairs.id(key);
 }
 
 std::size_t Product::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   auto bits = [](const std::vector<bool>& v) { return (v.capacity() + 7) / 8; };
   return bytes(graph.offsets) + bytes(graph.targets) + bytes(system) + bytes(buchi) +
-         bytes(initial) + bytes(index) + bits(accepting) + bits(halting);
+         bytes(initial) + bytes(pairs.bits) + bytes(pairs.first_id) + bits(accepting) +
+         bits(halting);
 }
 
 Product build_product(const LetteredSystem& d, const Buchi& b, const ProductOptions& options) {

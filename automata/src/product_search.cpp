@@ -54,25 +54,62 @@ void check_cost(double c, const char* field, std::size_t i) {
   }
 }
 
-/// The shapes the search relies on; a mismatch would otherwise index out of bounds.
-void check_product(const Product& a, const LetteredSystem& d) {
+/// The sizes the search relies on (O(|initial| + |D|)); a mismatch would otherwise index out
+/// of bounds.
+void check_product_shape(const Product& a, const LetteredSystem& d) {
   const std::size_t n = a.num_states();
-  if (a.graph.num_vertices() != n) {
-    bad_input("Product::graph has " + str(a.graph.num_vertices()) + " vertices but there are " +
-              str(n) + " states");
+  if (a.graph.num_vertices() != n || a.buchi.size() != n) {
+    bad_input("Product::graph has " + str(a.graph.num_vertices()) + " vertices and " +
+              str(a.buchi.size()) + " Büchi states but there are " + str(n) + " states");
   }
   if (a.graph.offsets.empty() || a.graph.offsets.front() != 0 ||
       a.graph.offsets.back() != a.graph.targets.size()) {
     bad_input("Product::graph offsets do not run from 0 to the number of targets");
   }
+  if (a.accepting.size() != n || a.halting.size() != n) {
+    bad_input("Product::accepting and Product::halting must have one entry per state (" + str(n) +
+              ")");
+  }
+  for (std::uint32_t p : a.initial) {
+    if (p >= n) bad_input("initial product state " + str(p) + " of " + str(n));
+  }
+  const std::size_t system_states = d.graph.num_vertices();
+  if (!d.edge_cost.empty() && d.edge_cost.size() != d.graph.num_edges()) {
+    bad_input("LetteredSystem::edge_cost has " + str(d.edge_cost.size()) + " entries for " +
+              str(d.graph.num_edges()) + " edges");
+  }
+  if (!d.halt_cost.empty() && d.halt_cost.size() != system_states) {
+    bad_input("LetteredSystem::halt_cost has " + str(d.halt_cost.size()) + " entries for " +
+              str(system_states) + " states");
+  }
+  if (!d.initial_cost.empty() && d.initial_cost.size() != d.initial.size()) {
+    bad_input("LetteredSystem::initial_cost has " + str(d.initial_cost.size()) + " entries for " +
+              str(d.initial.size()) + " initial states");
+  }
+  for (std::size_t i = 0; i < d.edge_cost.size(); ++i) check_cost(d.edge_cost[i], "edge_cost", i);
+  for (std::size_t i = 0; i < d.halt_cost.size(); ++i) check_cost(d.halt_cost[i], "halt_cost", i);
+  for (std::size_t i = 0; i < d.initial_cost.size(); ++i) {
+    check_cost(d.initial_cost[i], "initial_cost", i);
+  }
+}
+
+/// Product state p's system state is Start or one of D's.
+void check_system_state(const Product& a, const LetteredSystem& d, std::uint32_t p) {
+  if (a.system[p] != kStart && a.system[p] >= d.graph.num_vertices()) {
+    bad_input("product state " + str(p) + " has system state " + str(a.system[p]) +
+              " but the LetteredSystem has " + str(d.graph.num_vertices()));
+  }
+}
+
+/// check_product_shape, then every state and edge (O(|A|)): what a search over all of A relies
+/// on.
+void check_product(const Product& a, const LetteredSystem& d) {
+  check_product_shape(a, d);
+  const std::size_t n = a.num_states();
   for (std::size_t p = 0; p < n; ++p) {
     if (a.graph.offsets[p] > a.graph.offsets[p + 1]) {
       bad_input("Product::graph offsets decrease at state " + str(p));
     }
-  }
-  if (a.accepting.size() != n || a.halting.size() != n) {
-    bad_input("Product::accepting and Product::halting must have one entry per state (" + str(n) +
-              ")");
   }
   const std::size_t system_states = d.graph.num_vertices();
   // build_product puts the Start states first: then "t is Start" is t < leading_starts, and
@@ -95,26 +132,6 @@ void check_product(const Product& a, const LetteredSystem& d) {
       bad_input("product edge " + str(e) + " enters the Start state " + str(t) +
                 " (nothing may enter Start)");
     }
-  }
-  for (std::uint32_t p : a.initial) {
-    if (p >= n) bad_input("initial product state " + str(p) + " of " + str(n));
-  }
-  if (!d.edge_cost.empty() && d.edge_cost.size() != d.graph.num_edges()) {
-    bad_input("LetteredSystem::edge_cost has " + str(d.edge_cost.size()) + " entries for " +
-              str(d.graph.num_edges()) + " edges");
-  }
-  if (!d.halt_cost.empty() && d.halt_cost.size() != system_states) {
-    bad_input("LetteredSystem::halt_cost has " + str(d.halt_cost.size()) + " entries for " +
-              str(system_states) + " states");
-  }
-  if (!d.initial_cost.empty() && d.initial_cost.size() != d.initial.size()) {
-    bad_input("LetteredSystem::initial_cost has " + str(d.initial_cost.size()) + " entries for " +
-              str(d.initial.size()) + " initial states");
-  }
-  for (std::size_t i = 0; i < d.edge_cost.size(); ++i) check_cost(d.edge_cost[i], "edge_cost", i);
-  for (std::size_t i = 0; i < d.halt_cost.size(); ++i) check_cost(d.halt_cost[i], "halt_cost", i);
-  for (std::size_t i = 0; i < d.initial_cost.size(); ++i) {
-    check_cost(d.initial_cost[i], "initial_cost", i);
   }
 }
 
@@ -848,7 +865,9 @@ std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d
                                        const Policy& policy, const SearchOptions& options,
                                        std::optional<std::uint32_t> from) {
   check_options(options);
-  check_product(a, d);
+  // Only the states the lasso visits are checked one by one (a co-safe lasso is a walk of the
+  // policy); the whole product only when a cycle has to be searched.
+  check_product_shape(a, d);
   const std::size_t n = a.num_states();
   if (policy.next.size() != n || policy.cost.size() != n || policy.own_cycle_cost.size() != n) {
     bad_input("the Policy does not belong to this product (" + str(policy.next.size()) +
@@ -871,12 +890,14 @@ std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d
   const EdgeCosts costs(a, d);
   ProductLasso lasso;
   std::uint32_t p = start;
+  check_system_state(a, d, p);
   while (policy.own_cycle_cost[p] == kInfinity) {
     const std::uint32_t next = policy.next[p];
     if (next == kNone || next >= n || lasso.prefix.size() >= n) {
       throw std::logic_error("best_lasso: the policy from state " + str(start) +
                              " does not lead to a goal");
     }
+    check_system_state(a, d, next);
     lasso.prefix.push_back(p);
     lasso.prefix_cost += costs.edge(p, next);
     p = next;
@@ -889,6 +910,7 @@ std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d
     // The cycle starts with the policy's step from p, the first step of the shortest cycle
     // feedback_policy found, and returns by a shortest path: the same cost, whichever of the
     // equally short returns the search picks.
+    check_product(a, d);
     const std::uint32_t first = policy.next[p];
     if (first >= n) {
       throw std::logic_error("best_lasso: goal " + str(p) + " has no step on its cycle");

@@ -158,7 +158,6 @@ using PairEdge = std::pair<Pair, Pair>;
 struct OracleProduct {
   std::set<Pair> states;                ///< reachable from Q'_0 × S_0
   std::set<PairEdge> edges;             ///< →_A between reachable states
-  std::map<Pair, std::size_t> distance; ///< breadth-first distance from Q'_0 × S_0
 };
 
 /// All of Q' × S and every pair of a D' edge and a B edge whose guard reads h(q') (Def. 5),
@@ -186,10 +185,7 @@ OracleProduct oracle_product(const PlainLts& d, const Buchi& b) {
   std::deque<Pair> queue;
   for (StateId s0 : b.initial_states()) {
     const Pair p{kStartQ, s0.value()};
-    if (o.states.insert(p).second) {
-      o.distance[p] = 0;
-      queue.push_back(p);
-    }
+    if (o.states.insert(p).second) queue.push_back(p);
   }
   while (!queue.empty()) {
     const Pair p = queue.front();
@@ -197,10 +193,7 @@ OracleProduct oracle_product(const PlainLts& d, const Buchi& b) {
     for (auto it = all.lower_bound({p, {kStartQ - 1, 0}}); it != all.end() && it->first == p;
          ++it) {
       o.edges.insert(*it);
-      if (o.states.insert(it->second).second) {
-        o.distance[it->second] = o.distance[p] + 1;
-        queue.push_back(it->second);
-      }
+      if (o.states.insert(it->second).second) queue.push_back(it->second);
     }
   }
   return o;
@@ -245,9 +238,9 @@ void check_product(const PlainLts& d, const Buchi& b, const LetteredSystem& ls, 
   for (std::uint32_t p = 0; p < a.num_states(); ++p) {
     RC_ASSERT((a.system[p] == Product::kStart) == (p < a.initial.size()));
   }
-  // Breadth-first ids: the oracle's distance never decreases along the ids.
-  for (std::uint32_t p = 1; p < a.num_states(); ++p) {
-    RC_ASSERT(o.distance.at(pair_of(a, p - 1)) <= o.distance.at(pair_of(a, p)));
+  // After the Start states, the ids follow the (q, s) order.
+  for (std::uint32_t p = static_cast<std::uint32_t>(a.initial.size()) + 1; p < a.num_states(); ++p) {
+    RC_ASSERT(pair_of(a, p - 1) < pair_of(a, p));
   }
   // Edges: the same set, without duplicates.
   RC_ASSERT(a.graph.num_vertices() == a.num_states());
@@ -281,9 +274,9 @@ void check_product(const PlainLts& d, const Buchi& b, const LetteredSystem& ls, 
       if (p) RC_ASSERT(pair_of(a, *p) == (Pair{q, s}));
     }
   }
-  // The dense index alone is at least |Q| · |S| words.
-  RC_ASSERT(a.memory_bytes() >= 4 * (d.num_states() * b.num_states() + 2 * a.num_states() +
-                                     a.num_edges()));
+  // The state and edge arrays, and a bit per (q, s) pair in the pair index.
+  RC_ASSERT(a.memory_bytes() >= 4 * (3 * a.num_states() + a.num_edges()) +
+                                    d.num_states() * b.num_states() / 8);
   // The lettered system: D's edges in order, the letter of each label, distinct letters.
   RC_ASSERT(ls.graph.num_vertices() == d.num_states());
   for (std::uint32_t q = 0; q < d.num_states(); ++q) {
@@ -457,8 +450,9 @@ TEST_CASE("build_product throws ProductLimit beyond max_states") {
   CHECK_THROWS_AS(build_product(ls, b, options), ProductLimit);
 }
 
-TEST_CASE("build_product refuses a |Q| × |S| index beyond 4e9 entries") {
-  // 100,000 states × 50,000 Büchi states = 5e9 pairs: refused before anything is allocated.
+TEST_CASE("build_product refuses a pair index beyond 2^32 keys") {
+  // 100,000 states × 50,000 Büchi states = 5e9 pairs, keyed by q · 2^16 + s: refused before
+  // anything is allocated.
   LetteredSystem ls;
   constexpr std::uint32_t n = 100'000;
   ls.graph.offsets.assign(n + 1, 0);
@@ -469,7 +463,8 @@ TEST_CASE("build_product refuses a |Q| × |S| index beyond 4e9 entries") {
   for (int i = 0; i < 50'000; ++i) b.add_state();
   b.add_initial(S(0));
   CHECK_THROWS_WITH(build_product(ls, b),
-                    Catch::Contains("index") && Catch::Contains("5000000000 entries") &&
+                    Catch::Contains("pair index") && Catch::Contains("6553600000 keys") &&
+                        Catch::Contains("5000000000 pairs") &&
                         Catch::Contains("|Q| = 100000") && Catch::Contains("|S| = 50000"));
 }
 

@@ -922,6 +922,13 @@ TEST_CASE("bad input gets a clear message", "[product_search]") {
   Policy short_policy = policy;
   short_policy.cost.pop_back();
   CHECK_THROWS_WITH(best_lasso(x.a, x.d, short_policy), Catch::Contains("Policy"));
+  // best_lasso checks the states it walks, and the whole product before a cycle search.
+  Plain bad_state = x;
+  bad_state.a.system[1] = 7;
+  CHECK_THROWS_WITH(best_lasso(bad_state.a, bad_state.d, policy),
+                    Catch::Contains("has system state 7"));
+  CHECK_THROWS_WITH(best_lasso(into_start.a, into_start.d, policy),
+                    Catch::Contains("enters the Start state 0"));
 }
 
 TEST_CASE("end to end: plans satisfy their formulas", "[product_search]") {

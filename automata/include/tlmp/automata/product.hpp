@@ -18,6 +18,7 @@
 /// which B accepts h(q)^ω is kept; a loop on a state from which it does not would give a plan
 /// whose continuous run violates φ, so it is not added.)
 
+#include <bit>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -130,9 +131,34 @@ class ProductLimit : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Which (q, s) pairs with q a state of D are product states, and their ids: one bit per key
+/// (q << shift) | s (shift = ⌈log2 |S|⌉, so that a key splits into q and s without a
+/// division), and per 64-bit word the id of its first set bit. The ids of the pairs are their
+/// ranks in key order after the Start states, so the map is a bit test and a popcount on 1 bit
+/// per pair (plus 1/16 of a word) instead of a 32-bit index entry per pair: a 20,000 × 16
+/// product has a 40 KiB bitset, which stays in cache where a 1.25 MiB index does not.
+struct PairIndex {
+  unsigned shift = 0;
+  std::vector<std::uint64_t> bits;
+  std::vector<std::uint32_t> first_id;  ///< per word of `bits`
+
+  static std::uint64_t key(std::uint32_t q, std::uint32_t s, unsigned shift) {
+    return (std::uint64_t{q} << shift) | s;
+  }
+  bool contains(std::uint64_t key) const {
+    return ((bits[key >> 6] >> (key & 63)) & 1) != 0;
+  }
+  /// The id of a key that `contains`.
+  std::uint32_t id(std::uint64_t key) const {
+    const std::uint64_t below = bits[key >> 6] & ((std::uint64_t{1} << (key & 63)) - 1);
+    return first_id[key >> 6] + static_cast<std::uint32_t>(std::popcount(below));
+  }
+};
+
 /// The reachable part of A = D' × B with the stutter extension. Product state p is the pair
 /// (system[p], buchi[p]); system[p] == kStart for the (Start, s0) states, which are exactly
-/// the initial ones and come first.
+/// the initial ones and come first; the other states follow in increasing (q, s) order, so
+/// that the Büchi states of one triangle sit side by side.
 struct Product {
   static constexpr std::uint32_t kStart = ~std::uint32_t{0};
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
@@ -149,20 +175,22 @@ struct Product {
   std::size_t num_states() const { return system.size(); }
   std::size_t num_edges() const { return graph.num_edges(); }
   std::size_t num_halting() const;
-  /// The product state (q, s), if reachable; O(1) (a dense |Q| × |S| index). For real states
+  /// The product state (q, s), if reachable; O(1) (`pairs`). For real states
   /// only: throws std::out_of_range unless q < system_states and s < buchi_states.
   std::optional<std::uint32_t> find(std::uint32_t q, StateId s) const;
   /// Bytes held by the product's vectors (the figure reported next to its size).
   std::size_t memory_bytes() const;
 
-  /// Dense index q * buchi_states + s → product state or kNone.
-  std::vector<std::uint32_t> index;
+  /// The reachable (q, s) pairs and their ids (find).
+  PairIndex pairs;
 };
 
-/// Builds the reachable product breadth-first from the (Start, s0) states (product state ids
-/// in BFS order, edges in CSR order, each edge once: repeated D edges and B edges with
-/// different guards to one target do not repeat it). Throws ProductLimit beyond
-/// options.max_states or when the |Q| × |S| index cannot be held, std::invalid_argument for a
+/// Builds the reachable product from the (Start, s0) states in two passes: a breadth-first
+/// search marks the reachable pairs (and counts the edges, so that the CSR arrays are
+/// allocated once at their size), then the states are numbered (Start states, then pairs in
+/// (q, s) order) and their edges written in CSR order, each edge once: repeated D edges and B
+/// edges with different guards to one target do not repeat it. Throws ProductLimit beyond
+/// options.max_states or when the pair index cannot be held, std::invalid_argument for a
 /// malformed LetteredSystem.
 Product build_product(const LetteredSystem& d, const Buchi& b, const ProductOptions& options = {});
 
