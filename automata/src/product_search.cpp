@@ -101,6 +101,17 @@ void check_system_state(const Product& a, const LetteredSystem& d, std::uint32_t
   }
 }
 
+/// Whether every target t satisfies low ≤ t < high: one unsigned comparison per edge, OR-ed
+/// without an early exit, so that the compiler vectorises the scan.
+bool edges_within(const std::vector<std::uint32_t>& targets, std::size_t low, std::size_t high) {
+  if (low >= high) return targets.empty();
+  const auto base = static_cast<std::uint32_t>(low);
+  const auto width = static_cast<std::uint32_t>(high - low);
+  std::uint32_t outside = 0;
+  for (const std::uint32_t t : targets) outside |= static_cast<std::uint32_t>(t - base >= width);
+  return outside == 0;
+}
+
 /// check_product_shape, then every state and edge (O(|A|)): what a search over all of A relies
 /// on.
 void check_product(const Product& a, const LetteredSystem& d) {
@@ -125,6 +136,8 @@ void check_product(const Product& a, const LetteredSystem& d) {
     }
   }
   const bool starts_lead = starts == leading_starts;
+  if (starts_lead && edges_within(a.graph.targets, leading_starts, n)) return;
+  // Some edge is bad (or Start states are interleaved): find it for the message.
   for (std::size_t e = 0; e < a.graph.targets.size(); ++e) {
     const std::uint32_t t = a.graph.targets[e];
     if (t >= n) bad_input("product edge " + str(e) + " targets state " + str(t) + " of " + str(n));
@@ -676,15 +689,21 @@ void backward_pass(const Product& a, const CsrGraph& predecessors, const EdgeCos
   }
 }
 
-/// backward_pass for unit edge costs and integral goal values (the hops model), breadth-first
-/// level by level: the goals of value L join the queue when level L starts, and the states of
-/// level L give their predecessors without a smaller value the value L + 1. With unit costs a
-/// state's first value below its own is final, so each state is queued at most once and no
-/// settled flag or stale queue entry is needed; the values and the ties (the smaller id among
-/// equally cheap successors) are those of backward_pass, whose result does not depend on the
-/// order in which the states of one level are expanded. Values are kept as 32-bit integers
-/// (`fits_levels`), half the bytes of the doubles, which matters: the pass is bound by its
-/// random reads of them.
+/// backward_pass for unit edge costs and integral goal values (the hops model), in two passes.
+///
+/// Levels: breadth-first on the predecessors, level by level: the goals of value L join the
+/// queue when level L starts, and the states of level L give their predecessors without a
+/// smaller value the value L + 1. With unit costs a state's first value below its own is final,
+/// so each state is queued at most once and no settled flag or stale queue entry is needed.
+/// Values are 32-bit integers (`fits_levels`), half the bytes of the doubles: the pass is bound
+/// by its random reads of them, and it writes nothing else.
+///
+/// Successors: then, in id order on the forward edges, each state takes the smallest-id
+/// successor one level below it, and a goal whose level is still its own value keeps its own
+/// step. These are backward_pass's values and ties (the smaller id among equally cheap
+/// successors; a goal keeps its own value unless a path through another goal is strictly
+/// cheaper), and the pass reads A sequentially instead of writing successors and flags at
+/// random during the search.
 constexpr std::uint32_t kNoLevel = ~std::uint32_t{0};
 
 bool fits_levels(const Product& a, const std::vector<std::uint32_t>& goals, const Policy& policy) {
@@ -692,13 +711,12 @@ bool fits_levels(const Product& a, const std::vector<std::uint32_t>& goals, cons
   return most + static_cast<double>(a.num_states()) < static_cast<double>(kNoLevel);
 }
 
-void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
-                        const std::vector<std::uint32_t>& goals, Policy& policy) {
+/// The levels (kNoLevel: acceptance impossible). Start states get 0, below any value offered,
+/// so that they are never relaxed; finish_start_states values them.
+std::vector<std::uint32_t> levels(const Product& a, const CsrGraph& predecessors,
+                                  const std::vector<std::uint32_t>& goals, const Policy& policy) {
   const std::size_t n = a.num_states();
-  // level[v]: v's value so far (kNoLevel: none). Start states get 0, below any value offered,
-  // so they are never relaxed; finish_start_states sets them.
   std::vector<std::uint32_t> level(n, kNoLevel);
-  std::vector<bool> own(n, false);
   std::vector<std::uint32_t> goal_level(goals.size());
   for (std::uint32_t p = 0; p < n; ++p) {
     if (is_start(a, p)) level[p] = 0;
@@ -706,7 +724,6 @@ void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
   for (std::size_t i = 0; i < goals.size(); ++i) {
     goal_level[i] = static_cast<std::uint32_t>(policy.cost[goals[i]]);
     level[goals[i]] = goal_level[i];
-    own[goals[i]] = true;
   }
   std::vector<std::uint32_t> queue;
   queue.reserve(n);
@@ -717,30 +734,39 @@ void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
     if (head == queue.size()) current = std::max(current, goal_level[next_goal]);
     for (; next_goal < goals.size() && goal_level[next_goal] <= current; ++next_goal) {
       // A goal whose own value was beaten was queued with its better value.
-      if (own[goals[next_goal]]) queue.push_back(goals[next_goal]);
+      if (level[goals[next_goal]] == goal_level[next_goal]) queue.push_back(goals[next_goal]);
     }
     const std::size_t level_end = queue.size();
     const std::uint32_t offered = current + 1;
     for (; head < level_end; ++head) {
-      const std::uint32_t u = queue[head];
-      for (std::uint32_t v : predecessors.successors(u)) {
+      for (std::uint32_t v : predecessors.successors(queue[head])) {
         if (offered < level[v]) {
           level[v] = offered;
-          policy.next[v] = u;
-          own[v] = false;
           queue.push_back(v);
-        } else if (offered == level[v] && !own[v] && u < policy.next[v]) {
-          policy.next[v] = u;
         }
       }
     }
     current = offered;
   }
-  for (std::uint32_t p = 0; p < n; ++p) {
-    if (level[p] != kNoLevel && !is_start(a, p)) policy.cost[p] = level[p];
-  }
-  for (std::uint32_t g : goals) {
-    if (!own[g]) policy.own_cycle_cost[g] = kInfinity;
+  return level;
+}
+
+void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
+                        const std::vector<std::uint32_t>& goals, Policy& policy) {
+  const std::vector<std::uint32_t> level = levels(a, predecessors, goals, policy);
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+    const std::uint32_t l = level[p];
+    if (l == kNoLevel || is_start(a, p)) continue;
+    if (policy.own_cycle_cost[p] != kInfinity) {
+      if (static_cast<double>(l) == policy.cost[p]) continue;  // p keeps its own step
+      policy.own_cycle_cost[p] = kInfinity;
+    }
+    std::uint32_t best = kNone;
+    for (std::uint32_t w : a.graph.successors(p)) {
+      if (level[w] == l - 1 && w < best) best = w;
+    }
+    policy.next[p] = best;
+    policy.cost[p] = l;
   }
 }
 
