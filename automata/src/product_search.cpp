@@ -6,12 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <future>
 #include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -566,38 +564,6 @@ std::vector<GoalBound> goal_bounds(const Product& a, const Sccs& sccs,
 
 // ---- the backward pass ----
 
-/// Below this many product states a thread costs more than it saves (starting one takes tens
-/// of microseconds; a pass over 65,536 states about a hundred).
-constexpr std::size_t kParallelStates = std::size_t{1} << 16;
-
-/// The threads to use on a product of n states: SearchOptions::threads (0: the hardware's
-/// concurrency), one for small products, and parts of at least kParallelStates / 2 states.
-unsigned threads_for(const SearchOptions& options, std::size_t n) {
-  if (n < kParallelStates) return 1;
-  const unsigned wanted =
-      options.threads != 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<unsigned>(std::min<std::size_t>(wanted, n / (kParallelStates / 2)));
-}
-
-/// part(begin, end) on `parts` contiguous ranges of [0, n), each but the first on a thread of
-/// its own; the first exception is rethrown once every part has stopped.
-template <class F>
-void in_parts(std::size_t n, unsigned parts, const F& part) {
-  if (parts <= 1) {
-    part(std::size_t{0}, n);
-    return;
-  }
-  std::vector<std::future<void>> others;
-  others.reserve(parts - 1);
-  for (unsigned i = 1; i < parts; ++i) {
-    others.push_back(std::async(std::launch::async, [&part, n, i, parts] {
-      part(n * i / parts, n * (i + 1) / parts);
-    }));
-  }
-  part(std::size_t{0}, n / parts);
-  for (std::future<void>& f : others) f.get();
-}
-
 /// Dial's bucket queue for integral costs: keys in [floor, floor + C] sit in a ring of FIFO
 /// buckets (a power of two above C, so that a key's bucket is a mask, not a division), and
 /// push and pop are O(1) (pop scans at most C + 1 buckets). For unit costs it is a
@@ -785,28 +751,23 @@ std::vector<std::uint32_t> levels(const Product& a, const CsrGraph& predecessors
   return level;
 }
 
-/// The successors pass reads the levels and writes each state's own entries only: its parts
-/// run in parallel.
 void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
-                        const std::vector<std::uint32_t>& goals, unsigned threads,
-                        Policy& policy) {
+                        const std::vector<std::uint32_t>& goals, Policy& policy) {
   const std::vector<std::uint32_t> level = levels(a, predecessors, goals, policy);
-  in_parts(a.num_states(), threads, [&](std::size_t begin, std::size_t end) {
-    for (auto p = static_cast<std::uint32_t>(begin); p < end; ++p) {
-      const std::uint32_t l = level[p];
-      if (l == kNoLevel || is_start(a, p)) continue;
-      if (policy.own_cycle_cost[p] != kInfinity) {
-        if (static_cast<double>(l) == policy.cost[p]) continue;  // p keeps its own step
-        policy.own_cycle_cost[p] = kInfinity;
-      }
-      std::uint32_t best = kNone;
-      for (std::uint32_t w : a.graph.successors(p)) {
-        if (level[w] == l - 1 && w < best) best = w;
-      }
-      policy.next[p] = best;
-      policy.cost[p] = l;
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+    const std::uint32_t l = level[p];
+    if (l == kNoLevel || is_start(a, p)) continue;
+    if (policy.own_cycle_cost[p] != kInfinity) {
+      if (static_cast<double>(l) == policy.cost[p]) continue;  // p keeps its own step
+      policy.own_cycle_cost[p] = kInfinity;
     }
-  });
+    std::uint32_t best = kNone;
+    for (std::uint32_t w : a.graph.successors(p)) {
+      if (level[w] == l - 1 && w < best) best = w;
+    }
+    policy.next[p] = best;
+    policy.cost[p] = l;
+  }
 }
 
 /// Start states have no predecessors: each takes its best successor after the pass.
@@ -860,20 +821,12 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
                  const SearchOptions& options) {
   const EdgeCosts costs(a, d);
   const std::size_t n = a.num_states();
-  const unsigned threads = threads_for(options, n);
-  // Reversing A does not depend on the goals: on a large product it runs beside their setup.
-  CsrGraph predecessors;
-  std::future<CsrGraph> reversing;
-  if (threads > 1) {
-    reversing = std::async(std::launch::async, [&a] { return detail::reversed_unchecked(a.graph); });
-  } else {
-    predecessors = detail::reversed_unchecked(a.graph);
-  }
   Policy policy;
   policy.next.assign(n, kNone);
   policy.cost.assign(n, kInfinity);
   policy.own_cycle_cost.assign(n, kInfinity);
 
+  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
   // The goals' own values V(g) = β × (halt cost, or shortest cycle cost).
   std::vector<std::uint32_t> cycle_goals;
   for (std::uint32_t p = 0; p < n; ++p) {
@@ -885,7 +838,6 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
       cycle_goals.push_back(p);
     }
   }
-  if (reversing.valid()) predecessors = reversing.get();
   if (!cycle_goals.empty()) {
     const std::vector<GoalBound> bounds = goal_bounds(a, *sccs, predecessors, costs, cycle_goals);
     PathSearch cycles(a, sccs, costs, options.max_cycle_work, &bounds);
@@ -898,7 +850,7 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
 
   const std::vector<std::uint32_t> goals = goals_by_value(a, policy);
   if (costs.unit() && bucket_queue_fits(a, costs, goals, policy) && fits_levels(a, goals, policy)) {
-    breadth_first_pass(a, predecessors, goals, threads, policy);
+    breadth_first_pass(a, predecessors, goals, policy);
   } else if (bucket_queue_fits(a, costs, goals, policy)) {
     backward_pass(a, predecessors, costs, goals, BucketQueue(costs.max_edge_cost()), policy);
   } else {

@@ -819,43 +819,6 @@ TEST_CASE("the policy on a grid is the breadth-first distance to the halting sta
   }
 }
 
-TEST_CASE("the policy does not depend on the number of threads", "[product_search]") {
-  // 320 × 250 = 80,000 states: above the size from which the search uses threads (the reversal
-  // beside the goal setup, the breadth-first pass's successors in parts).
-  const Lts g = grid(320, 250);
-  const auto n = static_cast<std::uint32_t>(g.num_states());
-  std::mt19937_64 rng(11);
-  std::vector<bool> accepting(n, false);
-  std::vector<bool> halting(n, false);
-  for (std::uint32_t p = 0; p < n; ++p) {
-    halting[p] = rng() % 501 == 0;
-    accepting[p] = rng() % 307 == 0;
-  }
-  const Plain x = plain(g.out, accepting, halting, {0}, true);
-  const auto policy_with = [&](unsigned threads, const LetteredSystem& d) {
-    SearchOptions options;
-    options.threads = threads;
-    return feedback_policy(x.a, d, x.sccs, options);
-  };
-  const auto same_for_any_threads = [&](const LetteredSystem& d) {
-    const Policy one = policy_with(1, d);
-    REQUIRE(one.can_accept(0));
-    for (const unsigned threads : {0u, 2u, 3u, 8u}) {
-      const Policy many = policy_with(threads, d);
-      CHECK(many.next == one.next);
-      CHECK(many.cost == one.cost);
-      CHECK(many.own_cycle_cost == one.own_cycle_cost);
-    }
-  };
-  SECTION("unit costs") { same_for_any_threads(x.d); }
-  SECTION("real costs") {
-    LetteredSystem d = x.d;
-    std::uniform_real_distribution<double> cost(1, 5);
-    for (std::size_t e = 0; e < d.graph.num_edges(); ++e) d.edge_cost.push_back(cost(rng));
-    same_for_any_threads(d);
-  }
-}
-
 TEST_CASE("is_accepting_product_lasso checks the structure", "[product_search]") {
   // 0 → 1 → 2 → 1, 2 accepting; 3 halting, 0 → 3; 4 isolated.
   Plain x = plain({{1, 3}, {2}, {1}, {}, {}}, {false, false, true, false, false},

@@ -29,10 +29,6 @@ struct SearchOptions {
   /// Limit on the edge relaxations spent computing cycle costs (one search per accepting
   /// state on a cycle); beyond it the search throws SearchLimit with a clear message.
   std::size_t max_cycle_work = 2'000'000'000;
-  /// Threads the search may use on a large product (0: the hardware's concurrency). It reverses
-  /// A beside the goal setup and takes the hops successors in parallel parts; the result does
-  /// not depend on the number.
-  unsigned threads = 0;
 };
 
 class SearchLimit : public std::runtime_error {

@@ -34,8 +34,6 @@ struct PlanOptions {
   double beta = 1;  ///< weight of the cycle cost: prefix + β × cycle
   automata::ProductOptions product;
   std::size_t max_cycle_work = automata::SearchOptions{}.max_cycle_work;
-  /// Threads of the product search (automata::SearchOptions::threads; 0: the hardware's).
-  unsigned threads = automata::SearchOptions{}.threads;
 };
 
 /// One step of a plan: in `triangle`, the automaton in `buchi` after reading its label.
