@@ -182,7 +182,7 @@ int run_check_controllers(const CheckArgs& args) {
   }
   if (!args.cost.empty()) cost_model(args.cost);
   std::optional<logic::Formula> phi;
-  if (!args.formula.empty()) phi = read_formulas(args.formula, "").front().formula;
+  if (!args.formula.empty()) phi = read_specification(args.formula);
   auto [w, t] = load(args);
 
   std::vector<ve::ControllerUse> uses;

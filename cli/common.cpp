@@ -23,6 +23,14 @@ logic::Formula parse_or_usage_error(const std::string& text, const std::string& 
 
 }  // namespace
 
+logic::Formula read_specification(const std::string& formula) {
+  logic::Formula f = read_formulas(formula, "").front().formula;
+  if (f.uses_next()) {
+    throw UsageError(formula + ": the continuous semantics (Sec. IV-B) has no next: X is not allowed");
+  }
+  return f;
+}
+
 std::vector<FormulaInput> read_formulas(const std::string& formula, const std::string& file) {
   if (formula.empty() == file.empty()) {
     throw UsageError(file.empty() ? "give a FORMULA or --file FILE"

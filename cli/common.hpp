@@ -33,6 +33,12 @@ struct FormulaInput {
 /// `#` comment. A parse error throws UsageError with SOURCE:LINE:COLUMN and the caret lines.
 std::vector<FormulaInput> read_formulas(const std::string& formula, const std::string& file);
 
+/// The specification of a command on a world (plan, simulate, check-controllers, verify): one
+/// formula of LTL without next, the paper's fragment. The continuous semantics (Sec. IV-B) has no
+/// next — a trajectory has no "next instant" — and a discrete plan for X would not carry over to
+/// the robot, so X is a UsageError.
+logic::Formula read_specification(const std::string& formula);
+
 /// CLI11 check for state limits (--max-states, --max-product-states): a whole number >= 1,
 /// with a message a user can read (CLI::PositiveNumber prints the whole double range).
 CLI::Validator at_least_one();

@@ -247,7 +247,7 @@ void refine_diagnosis(pl::Plan& plan, const ab::Triangulation& t, logic::Formula
 }
 
 int run_plan(const PlanArgs& args) {
-  const logic::Formula phi = read_formulas(args.formula, "").front().formula;
+  const logic::Formula phi = read_specification(args.formula);
   const pl::CostModel cost = cost_model(args.cost);
   if (!std::isfinite(args.beta) || args.beta < 0) {
     std::ostringstream message;

@@ -89,7 +89,7 @@ struct Task {
 /// The world, its triangulation (the world's mesh options), φ's automaton and the start point,
 /// with every bad input as a UsageError.
 Task load_task(const SimulateArgs& args) {
-  Task task{{}, std::nullopt, read_formulas(args.formula, "").front().formula, std::nullopt};
+  Task task{{}, std::nullopt, read_specification(args.formula), std::nullopt};
   try {
     task.world = ab::load_world(args.world);
   } catch (const ab::WorldError& e) {

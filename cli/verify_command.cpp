@@ -67,10 +67,9 @@ double resolution_of(const std::string& text) {
   return v;
 }
 
-/// The checks of the continuous semantics on the formula: no next, every proposition a region.
-void check_formula(logic::Formula f, const std::string& text, const ab::Workspace& w, const std::string& world) {
-  if (f.uses_next())
-    throw UsageError(text + ": the continuous semantics (Sec. IV-B) has no next: X is not allowed");
+/// The check of the continuous semantics on the formula that needs the world (read_specification
+/// has rejected next): every proposition a region.
+void check_formula(logic::Formula f, const ab::Workspace& w, const std::string& world) {
   std::string names;
   for (const ab::Region& r : w.regions) names += (names.empty() ? "" : ", ") + r.name;
   for (const logic::Formula& ap : f.aps()) {
@@ -96,13 +95,13 @@ Task load_task(const VerifyArgs& args) {
   task.options.robustness = !args.no_robustness;
   task.options.robustness_resolution = resolution_of(args.resolution);
   // The formula's syntax first: it needs no file.
-  task.phi = read_formulas(args.formula, "").front().formula;
+  task.phi = read_specification(args.formula);
   try {
     task.world = ab::load_world(args.world);
   } catch (const ab::WorldError& e) {
     throw UsageError(e.what());
   }
-  check_formula(task.phi, args.formula, task.world, args.world);
+  check_formula(task.phi, task.world, args.world);
   try {
     task.path = ve::load_trajectory(args.trajectory);
   } catch (const ve::TrajectoryError& e) {

@@ -147,6 +147,7 @@ TEST_CASE("bad input exits 2 with a clear message") {
       {{"check-controllers", "no-such-world.json"}, "no-such-world.json"},
       {{"check-controllers", bad_world}, "bad_world.json"},
       {{"check-controllers", example1(), "F (area1"}, "F (area1"},
+      {{"check-controllers", example1(), "X area1"}, "has no next: X is not allowed"},
       {{"check-controllers", example1(), "F area1", "--from", "1,x"}, "--from"},
       {{"check-controllers", example1(), "F area1", "--from", "2.5,2.5"}, "not in the free space"},
       {{"check-controllers", example1(), "F area1", "--cost", "fast"}, "--cost"},

@@ -223,6 +223,7 @@ TEST_CASE("bad input exits 2 with tlmp: error naming the problem") {
       {{"plan", world, "F area1", "--cost", "time"}, "unknown cost model"},
       {{"plan", world, "F area1 &"}, "^"},
       {{"plan", world, "F (area1"}, "F (area1"},
+      {{"plan", world, "F area1 & X area2"}, "F area1 & X area2: the continuous semantics (Sec. IV-B) has no next"},
       {{"plan", (scratch_dir() / "missing.json").string(), "F a"}, "missing.json"},
       {{"plan", write_file("noinit.json", kNoInitial).string(), "F a"}, "--from"},
       {{"plan", world, "F area1 & F area2", "--max-product-states", "5"}, "more than 5 reachable"},

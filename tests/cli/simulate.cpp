@@ -178,6 +178,7 @@ TEST_CASE("bad input exits 2 with tlmp: error") {
       {{"simulate", w}, "FORMULA"},
       {{"simulate", (scratch_dir() / "missing.json").string(), "F a"}, "missing.json"},
       {{"simulate", w, "F (a"}, "F (a"},
+      {{"simulate", w, "G F X a"}, "has no next: X is not allowed"},
       {{"simulate", w, "F a", "--sample-dt", "0"}, "--sample-dt"},
       {{"simulate", w, "F a", "--sample-dt", "-1"}, "--sample-dt"},
       {{"simulate", w, "F a", "--from", "4,2"}, "not in the free space"},  // inside the pillar
