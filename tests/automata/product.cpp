@@ -120,7 +120,9 @@ static_assert(tlmp::automata::LabelledTransitionSystem<IdLts>);
 PlainLts random_lts(std::mt19937_64& rng) {
   auto below = [&](std::size_t k) { return static_cast<std::size_t>(rng() % k); };
   PlainLts d;
-  const std::size_t n = 1 + below(7);
+  // Mostly small; a quarter up to 40 states, so that the pair bitset spans several 64-bit words
+  // and the ids are ranks across words.
+  const std::size_t n = 1 + below(below(4) == 0 ? 40 : 7);
   d.succ.resize(n);
   d.labels.resize(n);
   const std::size_t m = below(3 * n + 1);
