@@ -14,7 +14,8 @@ function(tlmp_add_module_tests module)
     target_link_libraries(${target} PRIVATE tlmp::${module} ${ARGN} Catch2::Catch2WithMain
                           rapidcheck rapidcheck_catch tlmp::options)
     target_compile_definitions(${target} PRIVATE
-      TLMP_BENCHMARKS_DIR="${PROJECT_SOURCE_DIR}/experiments/benchmarks")
+      TLMP_BENCHMARKS_DIR="${PROJECT_SOURCE_DIR}/experiments/benchmarks"
+      TLMP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     catch_discover_tests(${target} TEST_PREFIX "${module}/${name}: ")
   endforeach()
 endfunction()

@@ -3,7 +3,8 @@
 // unit that includes CGAL triangulation headers (one such file costs ~20 s and ~1 GB to build).
 //
 // Pipeline (docs/abstraction.md):
-//   1. constraints: every ring of the free space, and every region's polygon as given;
+//   1. constraints: every ring of the free space, and every region's polygon as given, cut
+//      at their exact crossings (constraint_segments);
 //   2. domain: faces inside the free space (one exact point-in-polygon test per cell of faces
 //      bounded by constraints), the others marked out of the domain;
 //   3. optional refinement of the domain, keeping every constraint: with a size bound, a
@@ -227,12 +228,30 @@ double world_tolerance(const Workspace& w) {
 
 // ---- building the CDT ----
 
-std::size_t insert_ring(Cdt& cdt, const Polygon& ring) {
-  std::vector<CgalPoint> points;
-  points.reserve(ring.size());
-  for (const Point& p : ring) points.push_back(to_cgal(p));
-  cdt.insert_constraint(points.begin(), points.end(), /*close=*/true);
-  return ring.size();
+/// Inserts the constraints as the workspace's non-crossing pieces (constraint_segments): each
+/// crossing of region, hole and boundary edges is the exact point rounded once, so it lies on
+/// an axis-parallel edge exactly and within half an ulp of any other. Left to the CDT, each
+/// crossing was constructed in doubles from the pieces at hand, up to a few ulps off both edges:
+/// the edges were bent, and on five worlds of the random campaign (seeds 338, 351, 430, 836,
+/// 845; overlapping rectangles crossing holes) Delaunay refinement then failed an assertion in
+/// CGAL, made a flat triangle or did not stop. The pieces go in edge by edge, in the order the
+/// rings were inserted before, so that worlds without crossings keep their triangulation.
+void insert_constraints(Cdt& cdt, const Workspace& w) {
+  for (const ConstraintSegment& s : constraint_segments(w)) {
+    const Cdt::Vertex_handle a = cdt.insert(to_cgal(s[0]));
+    const Cdt::Vertex_handle b = cdt.insert(to_cgal(s[1]));
+    cdt.insert_constraint(a, b);
+  }
+}
+
+std::size_t input_edges(const Workspace& w) {
+  std::size_t edges = 0;
+  for (const PolygonWithHoles& piece : w.free_space) {
+    edges += piece.outer.size();
+    for (const Polygon& hole : piece.holes) edges += hole.size();
+  }
+  for (const Region& r : w.regions) edges += r.polygon.size();
+  return edges;
 }
 
 /// Numbers the connected sets of finite faces that no constrained edge separates, in
@@ -451,17 +470,43 @@ std::size_t seed_lattice(Cdt& cdt, const MeshOptions& options) {
   return seeds.size();
 }
 
-/// The most vertices refinement may create before it is deemed not to terminate: 20 times
-/// what the size bounds ask for (a triangle of area max_area, or equilateral with side
-/// max_edge, per unit of free area), plus 10^5 for what the angle bound and the constraints
-/// add. Delaunay refinement terminates for min_angle ≤ 20.7° when input angles are not
-/// small; the random campaign found a world (sharp constraint angles, size bound only) on which
-/// CGAL's Mesh_2 never stops.
+/// The most vertices refinement may create: 20 times what the size bounds ask for (a triangle
+/// of area max_area, or equilateral with side max_edge, per unit of free area), plus 10^5 for
+/// what the angle bound and the constraints add. With a min_angle, a small angle between two
+/// constraints makes Delaunay refinement add vertices in inverse proportion to it (about 5·10^5
+/// for 0.001° at 30°), and refinement is proven to terminate only up to 20.7°: the limit keeps
+/// such a world from taking minutes and gigabytes, or from never ending.
 std::size_t refinement_vertex_limit(const MeshOptions& options, double free_area, std::size_t initial) {
   double wanted = 0;
   if (options.max_area) wanted = std::max(wanted, free_area / *options.max_area);
   if (options.max_edge) wanted = std::max(wanted, free_area / (0.433 * *options.max_edge * *options.max_edge));
   return initial + static_cast<std::size_t>(std::min(20 * wanted, 1e9)) + 100'000;
+}
+
+std::string point_text(const Point& x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << '(' << x.x() << ", " << x.y() << ')';
+  return out.str();
+}
+
+/// Where a runaway refinement is: its shortest constrained edge, the gap or angle it splits.
+std::string where_refinement_concentrates(const Cdt& cdt) {
+  double shortest = std::numeric_limits<double>::infinity();
+  Point at = Point::Zero();
+  for (const Cdt::Edge& e : cdt.finite_edges()) {
+    if (!e.first->is_constrained(e.second)) continue;
+    const Point a = from_cgal(e.first->vertex(Cdt::cw(e.second))->point());
+    const Point b = from_cgal(e.first->vertex(Cdt::ccw(e.second))->point());
+    if ((b - a).norm() < shortest) {
+      shortest = (b - a).norm();
+      at = (a + b) / 2;
+    }
+  }
+  std::ostringstream text;
+  text.precision(3);
+  text << "its shortest constraint piece is " << shortest << " long, at " << point_text(at);
+  return text.str();
 }
 
 void refine(Cdt& cdt, const MeshOptions& options, double free_area) {
@@ -475,18 +520,21 @@ void refine(Cdt& cdt, const MeshOptions& options, double free_area) {
     mesher.init(/*domain_specified=*/true);
     while (mesher.step_by_step_refine_mesh()) {
       if (cdt.number_of_vertices() > limit) {
-        throw TriangulationError(
-            "mesh refinement did not terminate: more than " + std::to_string(limit) +
-            " vertices, 20 times what the size bounds ask for (sharp angles between region or "
-            "hole edges can make Delaunay refinement run forever); use a larger max_area / "
-            "max_edge, a min_angle, or move those edges apart");
+        throw TriangulationError("mesh refinement stopped at its vertex limit: more than " +
+                                 std::to_string(limit) +
+                                 " vertices (20 times what the size bounds ask for, plus 10^5); " +
+                                 where_refinement_concentrates(cdt) +
+                                 ": region or hole edges that nearly touch, or meet at a small "
+                                 "angle, make refinement add vertices in inverse proportion to "
+                                 "the gap or the angle; move them apart or together, or use a "
+                                 "smaller min_angle");
       }
     }
   } catch (const CGAL::Failure_exception& e) {
-    // Seen on random worlds whose region and hole edges cross or overlap near one another:
-    // the crossing points, rounded to doubles, leave constraints that Mesh_2's edge splitting
-    // cannot handle (an assertion of Refine_edges.h). The unrefined triangulation of the same
-    // world is fine; refinement on it is not, with any criteria.
+    // Seen (an assertion of Refine_edges.h) when the CDT constructed constraint crossings
+    // itself, in doubles, bending the constraints by ulps; since the crossings are exact
+    // (constraint_segments) no world is known to reach it, but an assertion inside CGAL must
+    // still be an error of this input, not an abort.
     throw TriangulationError(
         "mesh refinement failed (CGAL: " + e.expression() + " in " + e.filename() + ":" +
         std::to_string(e.line_number()) +
@@ -577,13 +625,6 @@ Triangulation convert(Cdt& cdt, const Workspace& w, const std::vector<RegionShap
                        std::move(labels.sets), disjoint);
 }
 
-std::string point_text(const Point& x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '(' << x.x() << ", " << x.y() << ')';
-  return out.str();
-}
-
 /// The first triangle whose probe points contradict its label (see observation_violation).
 std::optional<std::string> first_violation(const Triangulation& t,
                                            const std::vector<RegionShape>& regions,
@@ -642,16 +683,11 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
   double cgal_seconds = 0;
   Cdt cdt;
   auto cgal_start = Clock::now();
-  std::size_t constraints = 0;
-  for (const PolygonWithHoles& piece : w.free_space) {
-    constraints += insert_ring(cdt, piece.outer);
-    for (const Polygon& hole : piece.holes) constraints += insert_ring(cdt, hole);
-  }
   // The regions as given rather than clipped: the clipped polygons' vertices on the walls are
   // rounded intersection points lying an ulp off the wall, which would make sliver triangles
-  // between two almost identical constraints. The original edges cross the walls at points CGAL
-  // computes once; their parts outside the free space disappear with the outside faces.
-  for (const Region& r : w.regions) constraints += insert_ring(cdt, r.polygon);
+  // between two almost identical constraints. The original edges cross the walls at points
+  // computed once; their parts outside the free space disappear with the outside faces.
+  insert_constraints(cdt, w);
   cgal_seconds += seconds_since(cgal_start);
 
   mark_domain(cdt, w);
@@ -679,7 +715,7 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
   if (stats) {
     stats->seconds_total = seconds_since(start);
     stats->seconds_cgal = cgal_seconds;
-    stats->constraints = constraints;
+    stats->constraints = input_edges(w);
   }
   return result;
 }

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
-#include <optional>
 #include <set>
 
 #include "tlmp/abstraction/fts.hpp"
@@ -224,24 +223,19 @@ TEST_CASE("random meshes of a room: the FTS matches the brute-force shared edges
     std::vector<Region> regions;
     const int count = *rc::gen::inRange(0, 4);
     for (int r = 0; r < count; ++r) {
-      const double x = *rc::gen::inRange(0, 80) / 10.0, y = *rc::gen::inRange(0, 60) / 10.0;
-      const double wdt = *rc::gen::inRange(5, 30) / 10.0, hgt = *rc::gen::inRange(5, 30) / 10.0;
-      regions.push_back(region("r" + std::to_string(r), rect(x, y, x + wdt, y + hgt)));
+      // Tenths, summed as integers: 2.4 + 2.8 in doubles is an ulp below 5.2, and two edges an ulp
+      // apart are a gap no refinement can resolve (triangulation.cpp tests that it is an error).
+      const int x = *rc::gen::inRange(0, 80), y = *rc::gen::inRange(0, 60);
+      const int wdt = *rc::gen::inRange(5, 30), hgt = *rc::gen::inRange(5, 30);
+      regions.push_back(region("r" + std::to_string(r), rect(x / 10.0, y / 10.0, (x + wdt) / 10.0, (y + hgt) / 10.0)));
     }
     const Workspace w = room(rect(0, 0, 10, 8), {rect(2, 2, 4, 4)}, regions);
     MeshOptions options;
     options.max_area = *rc::gen::inRange(5, 200) / 100.0;
-    // Region edges a few tenths apart can make Delaunay refinement run on; triangulate stops
-    // it at its vertex limit with a TriangulationError (tested in triangulation.cpp). Such a
-    // draw says nothing about the FTS: it is discarded, and RapidCheck fails the property if
-    // discards outnumber the cases it checked.
-    std::optional<Triangulation> mesh;
-    try {
-      mesh = triangulate(w, options);
-    } catch (const TriangulationError& e) {
-      RC_DISCARD(e.what());
-    }
-    const Triangulation& t = *mesh;
+    // Overlapping rectangles a few tenths apart, crossing the hole: before the constraints were
+    // cut at exact crossings (constraint_segments), refinement of some such rooms failed; every
+    // draw must now triangulate.
+    const Triangulation t = triangulate(w, options);
     const Fts fts(t);
     check_fts(t, fts);
     RC_ASSERT(fts.num_components() == 1u);

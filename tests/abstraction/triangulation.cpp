@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <random>
@@ -796,23 +797,51 @@ TEST_CASE("observation_violation finds a mislabelled triangle and passes triangu
   CHECK_THAT(*mismatch, Catch::Matchers::Contains("4 regions, the workspace 3"));
 }
 
-TEST_CASE("a world whose mesh refinement fails in CGAL is a TriangulationError, not an abort") {
-  // Campaign seed 338 (experiments/campaign --dump-world 338): overlapping regions r1, r2 that
-  // cross a hole, with max_area 1.5. CGAL's Mesh_2 asserts in Refine_edges.h; the unrefined
-  // triangulation of the same world is fine.
-  const std::string text = R"json({"boundary": [[0.0, 0.0], [10.0, 0.0], [10.0, 8.0], [0.0, 8.0]], "holes": [[[7.481284152327958, 6.666116382684488], [6.199839944225172, 6.006806877715822], [7.395474287984651, 5.370365295556815], [7.766669313372775, 5.907910761939904]], [[2.980736830008874, 2.5276343942834427], [2.2622163530383808, 1.7352175414415956], [3.3109870558461627, 1.445546812686891], [3.497735905592162, 1.7979102104572615]]], "initial": [2.676319296067173, 0.38834181861577033], "mesh": {"max_area": 1.5}, "name": "random", "regions": [{"name": "r1", "polygon": [[6.930771748043132, 5.4506078938748646], [7.68770096556246, 5.4506078938748646], [7.68770096556246, 6.47012323723294], [6.930771748043132, 6.47012323723294]]}, {"name": "r2", "polygon": [[7.309236356802796, 5.4506078938748646], [8.612461735400462, 5.4506078938748646], [8.612461735400462, 6.693656740994128], [7.309236356802796, 6.693656740994128]]}, {"name": "r3", "polygon": [[4.4484440035300885, 3.267107593693189], [5.479809364332801, 3.267107593693189], [5.479809364332801, 4.704662541691739], [4.4484440035300885, 4.704662541691739]]}, {"name": "r4", "polygon": [[4.2173819635377745, 2.408540669824556], [5.938526195984099, 2.408540669824556], [5.938526195984099, 3.81612547556863], [4.2173819635377745, 3.81612547556863]]}]})json";
-  const Workspace w = parse_world(text, "seed338");
-  CHECK_THROWS_AS(triangulate(w, w.mesh), TriangulationError);
-  CHECK_THROWS_WITH(triangulate(w, w.mesh), Catch::Contains("mesh refinement failed"));
-  CHECK(triangulate(w, MeshOptions{}).num_triangles() > 0);
+TEST_CASE("campaign worlds whose crossings CGAL once constructed inexactly refine within their bounds") {
+  // experiments/campaign --dump-world SEED: overlapping rectangles crossing holes, max_area 1.5.
+  // With crossings constructed by the CDT in doubles, refinement failed an assertion in CGAL
+  // (338, 351, 845), made a flat triangle (430) or hit the vertex limit (836); with exact
+  // crossings (constraint_segments) each refines like any other world.
+  for (const char* seed : {"338", "351", "430", "836", "845"}) {
+    INFO("seed " << seed);
+    const Workspace w =
+        load_world(std::filesystem::path(TLMP_TEST_DATA_DIR) / "campaign-worlds" / ("seed" + std::string(seed) + ".json"));
+    REQUIRE(w.mesh.max_area);
+    const Triangulation t = triangulate(w, w.mesh);
+    check_constraints_kept(w, t);
+    double area = 0;
+    for (const Triangle& tri : t.triangles()) {
+      CHECK(tri.area <= *w.mesh.max_area * (1 + 1e-12));
+      area += tri.area;
+    }
+    CHECK(area == Approx(free_space_area(w)).epsilon(1e-12));
+    CHECK(!observation_violation(t, w));
+  }
 }
 
-TEST_CASE("a world on which mesh refinement would never stop is a TriangulationError, not a hang") {
-  // Campaign seed 836 (experiments/campaign --dump-world 836): sharp angles between region and
-  // hole edges, max_area 1.5 and no minimum angle; CGAL's Mesh_2 refines forever. The vertex
-  // limit (20 times what max_area asks for, plus 10^5) stops it with a message.
-  const std::string text = R"json({"boundary": [[0.0, 0.0], [10.0, 0.0], [10.0, 8.0], [0.0, 8.0]], "holes": [[[5.228416576417756, 4.089754215509505], [4.174218487715641, 4.150913494130895], [4.9777683888075055, 3.6293934020212757]]], "initial": [3.004991104219977, 6.367844875474093], "mesh": {"max_area": 1.5}, "name": "random", "regions": [{"name": "r1", "polygon": [[7.367967365946749, 1.833408340494809], [8.526584367807532, 1.833408340494809], [8.526584367807532, 3.132285367878419], [7.367967365946749, 3.132285367878419]]}, {"name": "r2", "polygon": [[6.9420330902024885, 0.591114307760004], [8.055708088967533, 0.591114307760004], [8.055708088967533, 2.3440594027036683], [6.9420330902024885, 2.3440594027036683]]}, {"name": "r3", "polygon": [[3.5761834311057554, 3.3824672059326084], [5.0434209919679684, 3.3824672059326084], [5.0434209919679684, 4.5278065289701015], [3.5761834311057554, 4.5278065289701015]]}, {"name": "r4", "polygon": [[6.632020563549005, 1.833408340494809], [7.94727586687714, 1.833408340494809], [7.94727586687714, 2.726697788741782], [6.632020563549005, 2.726697788741782]]}]})json";
-  const Workspace w = parse_world(text, "seed836");
-  CHECK_THROWS_WITH(triangulate(w, w.mesh), Catch::Contains("mesh refinement did not terminate"));
-  CHECK(triangulate(w, MeshOptions{}).num_triangles() > 0);
+TEST_CASE("refinement that needs too many vertices stops at its limit with a TriangulationError") {
+  // A 0.001° angle between two region edges: at min_angle 30 refinement would add about 5·10^5
+  // vertices, beyond the limit of 10^5 plus 20 times what the (absent) size bounds ask for.
+  const double tip = 8 * std::tan(0.001 * std::numbers::pi / 180);
+  const Workspace w = room(rect(0, 0, 10, 8), {}, {region("sliver", {{1, 1}, {9, 1}, {9, 1 + tip}})});
+  MeshOptions options;
+  options.min_angle = 30;
+  CHECK_THROWS_WITH(triangulate(w, options),
+                    Catch::Contains("mesh refinement stopped at its vertex limit: more than 1000") &&
+                        Catch::Contains("its shortest constraint piece is ") &&
+                        Catch::Contains(", 1.0000") && Catch::Contains("or use a smaller min_angle"));
+  // The angle bound is the cause: with a size bound alone the same world refines.
+  options.min_angle = 0;
+  options.max_area = 1;
+  CHECK(triangulate(w, options).num_triangles() > 0);
+  // Two parallel region edges an ulp apart (2.4 + 2.8 is an ulp below 5.2 in doubles): no size
+  // bound resolves that gap; the message says where refinement piles up (in the gap, y 3.5–3.6;
+  // along the sliver above).
+  const Workspace gap = room(rect(0, 0, 10, 8), {},
+                             {region("left", rect(2.4, 3.5, 2.4 + 2.8, 5.4)), region("right", rect(5.2, 2.7, 5.7, 3.6))});
+  REQUIRE(2.4 + 2.8 != 5.2);
+  MeshOptions size_only;
+  size_only.max_area = 0.05;
+  CHECK_THROWS_WITH(triangulate(gap, size_only), Catch::Contains("mesh refinement stopped at its vertex limit") &&
+                                                     Catch::Contains(" long, at (5.") && Catch::Contains(", 3.5"));
 }

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <optional>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -927,6 +928,160 @@ TEST_CASE("property: grid worlds agree with a cell count") {
           RC_ASSERT(region_contains(out, r, {x, y}) == (regions[r].contains(x, y) && oracle.free_point(x, y)));
       }
     }
+  });
+}
+
+// ---- oracle 4: constraint_segments against the unit edges of the lattice ----
+
+namespace {
+
+/// A unit edge of the integer lattice, from (x, y) one step right (horizontal) or up.
+struct UnitEdge {
+  int x, y;
+  bool horizontal;
+  auto operator<=>(const UnitEdge&) const = default;
+};
+
+using Piece = std::array<int, 4>;  // x0, y0, x1, y1 with (x0, y0) < (x1, y1)
+
+std::vector<const Polygon*> constraint_rings(const Workspace& w) {
+  std::vector<const Polygon*> rings;
+  for (const PolygonWithHoles& piece : w.free_space) {
+    rings.push_back(&piece.outer);
+    for (const Polygon& hole : piece.holes) rings.push_back(&hole);
+  }
+  for (const Region& r : w.regions) rings.push_back(&r.polygon);
+  return rings;
+}
+
+/// The pieces a sweep must return for rings of axis-parallel integer edges: the maximal runs of
+/// covered unit edges along a line, cut wherever a piece must end — at an input vertex, and
+/// where covered unit edges of both directions meet (a crossing, a T or a corner).
+std::set<Piece> lattice_pieces(const std::vector<const Polygon*>& rings) {
+  std::set<UnitEdge> covered;
+  std::set<std::pair<int, int>> vertices;
+  for (const Polygon* ring : rings) {
+    for (std::size_t i = 0; i < ring->size(); ++i) {
+      const Point& a = (*ring)[i];
+      const Point& b = (*ring)[(i + 1) % ring->size()];
+      vertices.insert({static_cast<int>(a.x()), static_cast<int>(a.y())});
+      const bool horizontal = a.y() == b.y();
+      const int lo = static_cast<int>(horizontal ? std::min(a.x(), b.x()) : std::min(a.y(), b.y()));
+      const int hi = static_cast<int>(horizontal ? std::max(a.x(), b.x()) : std::max(a.y(), b.y()));
+      for (int k = lo; k < hi; ++k) {
+        covered.insert(horizontal ? UnitEdge{k, static_cast<int>(a.y()), true}
+                                  : UnitEdge{static_cast<int>(a.x()), k, false});
+      }
+    }
+  }
+  auto has = [&](int x, int y, bool horizontal) { return covered.count({x, y, horizontal}) > 0; };
+  auto must_end = [&](int x, int y) {
+    return vertices.count({x, y}) > 0 ||
+           ((has(x - 1, y, true) || has(x, y, true)) && (has(x, y - 1, false) || has(x, y, false)));
+  };
+  std::set<Piece> pieces;
+  for (const UnitEdge& e : covered) {
+    const int dx = e.horizontal ? 1 : 0, dy = e.horizontal ? 0 : 1;
+    if (!must_end(e.x, e.y) && has(e.x - dx, e.y - dy, e.horizontal)) continue;  // not a run's start
+    int x = e.x + dx, y = e.y + dy;
+    while (!must_end(x, y) && has(x, y, e.horizontal)) x += dx, y += dy;
+    pieces.insert({e.x, e.y, x, y});
+  }
+  return pieces;
+}
+
+}  // namespace
+
+TEST_CASE("property: constraint_segments cuts grid worlds where the lattice oracle does") {
+  check_property("holes and regions of grid rectangles: crossings, T's, overlaps", 300, [] {
+    Workspace w;
+    w.boundary = rect(0, 0, kGridW, kGridH);
+    for (const GridRect& h : *rc::gen::container<std::vector<GridRect>>(*rc::gen::inRange(0, 4), grid_rect()))
+      w.holes.push_back(to_polygon(h));
+    const auto regions = *rc::gen::container<std::vector<GridRect>>(*rc::gen::inRange(0, 5), grid_rect());
+    for (std::size_t r = 0; r < regions.size(); ++r)
+      w.regions.push_back(polygon_region("r" + std::to_string(r), to_polygon(regions[r])));
+    Workspace out;
+    try {
+      out = make_workspace(w);
+    } catch (const WorldError& e) {
+      RC_DISCARD(e.what());  // no free space, or a region wholly outside it
+    }
+    const std::vector<ConstraintSegment> segments = constraint_segments(out);
+    std::set<Piece> ours;
+    for (const ConstraintSegment& s : segments) {
+      for (const Point& p : s) RC_ASSERT(p.x() == std::round(p.x()) && p.y() == std::round(p.y()));
+      Piece piece{static_cast<int>(s[0].x()), static_cast<int>(s[0].y()), static_cast<int>(s[1].x()),
+                  static_cast<int>(s[1].y())};
+      if (std::pair(piece[0], piece[1]) > std::pair(piece[2], piece[3])) piece = {piece[2], piece[3], piece[0], piece[1]};
+      RC_ASSERT(ours.insert(piece).second);  // overlapping edges give one piece, not two
+    }
+    RC_ASSERT(ours == lattice_pieces(constraint_rings(out)));
+  });
+}
+
+TEST_CASE("property: constraint_segments in general position: every crossing splits both edges") {
+  check_property("random triangles over random convex holes", 200, [] {
+    Workspace w;
+    w.boundary = rect(0, 0, 20, 20);
+    auto polygon = [](double cx, double cy, double r, int m) {
+      Polygon p;
+      for (int i = 0; i < m; ++i) {
+        const double t = 2 * std::numbers::pi * (i + *rc::gen::inRange(0, 50) / 100.0) / m;
+        p.emplace_back(cx + r * std::cos(t), cy + r * std::sin(t));
+      }
+      return p;
+    };
+    for (int k = 0, n = *rc::gen::inRange(0, 4); k < n; ++k)  // in the corners' cells: apart
+      w.holes.push_back(polygon(5 + 10 * (k % 2), 5 + 10 * (k / 2), 3.5, *rc::gen::inRange(3, 7)));
+    for (int k = 0, n = *rc::gen::inRange(1, 5); k < n; ++k) {
+      const double cx = 2 + *rc::gen::inRange(0, 1600) / 100.0 + 1e-3 * std::sqrt(2.0);
+      const double cy = 2 + *rc::gen::inRange(0, 1600) / 100.0 + 1e-3 * std::sqrt(3.0);
+      w.regions.push_back(polygon_region("r" + std::to_string(k), polygon(cx, cy, 1.5 + 0.37 * k, 3)));
+    }
+    Workspace out;
+    try {
+      out = make_workspace(w);
+    } catch (const WorldError& e) {
+      RC_DISCARD(e.what());
+    }
+    std::vector<ConstraintSegment> edges;
+    for (const Polygon* ring : constraint_rings(out))
+      for (std::size_t i = 0; i < ring->size(); ++i) edges.push_back({(*ring)[i], (*ring)[(i + 1) % ring->size()]});
+    // Proper crossings by orientation signs, drawn so that none is near zero (else discarded).
+    auto orient = [](const Point& a, const Point& b, const Point& c) {
+      return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    };
+    std::size_t crossings = 0;
+    double total = 0;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      total += (edges[i][1] - edges[i][0]).norm();
+      for (std::size_t j = i + 1; j < edges.size(); ++j) {
+        const auto& [a, b] = edges[i];
+        const auto& [c, d] = edges[j];
+        if (a == c || a == d || b == c || b == d) continue;  // ring neighbours meet at a vertex
+        const double o[4] = {orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)};
+        if (std::any_of(std::begin(o), std::end(o), [](double v) { return std::abs(v) < 1e-9; }))
+          RC_DISCARD("a vertex nearly on another edge");
+        crossings += (o[0] > 0) != (o[1] > 0) && (o[2] > 0) != (o[3] > 0);
+      }
+    }
+    const std::vector<ConstraintSegment> pieces = constraint_segments(out);
+    RC_ASSERT(pieces.size() == edges.size() + 2 * crossings);
+    double length = 0;
+    for (const ConstraintSegment& s : pieces) {
+      length += (s[1] - s[0]).norm();
+      // Each piece lies on one input edge, to rounding.
+      RC_ASSERT(std::any_of(edges.begin(), edges.end(), [&](const ConstraintSegment& e) {
+        const Point d = (e[1] - e[0]).normalized();
+        auto off = [&](const Point& p) { return std::abs(d.x() * (p.y() - e[0].y()) - d.y() * (p.x() - e[0].x())); };
+        auto along = [&](const Point& p) { return (p - e[0]).dot(d); };
+        const double len = (e[1] - e[0]).norm();
+        return off(s[0]) < 1e-12 && off(s[1]) < 1e-12 && along(s[0]) > -1e-12 && along(s[1]) > -1e-12 &&
+               along(s[0]) < len + 1e-12 && along(s[1]) < len + 1e-12;
+      }));
+    }
+    RC_ASSERT(std::abs(length - total) < 1e-9);
   });
 }
 

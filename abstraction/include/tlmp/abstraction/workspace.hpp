@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -107,6 +108,19 @@ double free_space_area(const Workspace& w);
 /// Whether the point lies in the closed set of the region (boundary included), by its original
 /// polygon or half-planes intersected with the free space.
 bool region_contains(const Workspace& w, std::size_t region, const Point& x);
+
+/// A straight constraint of the triangulation, from [0] to [1].
+using ConstraintSegment = std::array<Point, 2>;
+
+/// The edges of the free space's rings and of the regions' polygons (as given, not clipped) cut
+/// into pieces that meet only at their endpoints: every crossing, touching vertex and collinear
+/// overlap is found and computed exactly, once (CGAL's surface sweep with exact constructions),
+/// and the new vertices are rounded to doubles only then: edges through one crossing share one
+/// vertex, and a crossing of an axis-parallel edge lies on it exactly. Input vertices are kept
+/// as given; overlapping edges become one piece. The pieces come in the order of the edges (the
+/// free space's rings, then the regions', each ring from its first vertex) and run along them.
+/// Rounding can leave two pieces crossing within an ulp, which the triangulation resolves.
+std::vector<ConstraintSegment> constraint_segments(const Workspace& w);
 
 /// Whether the point lies in the closed free space.
 bool free_space_contains(const Workspace& w, const Point& x);
