@@ -30,6 +30,8 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "tlmp/abstraction/triangulation.hpp"
 
@@ -570,9 +572,60 @@ std::vector<std::uint32_t> cell_label(const std::vector<FaceHandle>& cell,
   return label;
 }
 
-bool on_ring(const Point& a, const Point& b, const Polygon& ring, double tolerance) {
-  return distance_to_ring(a, ring) <= tolerance && distance_to_ring(b, ring) <= tolerance &&
-         distance_to_ring((a + b) / 2, ring) <= tolerance;
+/// "Is x within the tolerance of the ring", in O(1) for rings of any size: the ring's edges,
+/// each widened by the tolerance, bucketed in a uniform grid of about one cell per edge. (A scan
+/// of the ring per query made converting a world with a 10^5-edge boundary quadratic: 138 s.)
+class RingNearness {
+ public:
+  RingNearness(const Polygon& ring, double tolerance) : ring_(ring), tolerance_(tolerance) {
+    lo_ = hi_ = ring.front();
+    for (const Point& p : ring) {
+      lo_ = lo_.cwiseMin(p);
+      hi_ = hi_.cwiseMax(p);
+    }
+    lo_ -= Point::Constant(tolerance);
+    hi_ += Point::Constant(tolerance);
+    const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(ring.size()))));
+    cols_ = rows_ = std::max<std::size_t>(side, 1);
+    cell_ = ((hi_ - lo_) / static_cast<double>(side)).cwiseMax(Point::Constant(tolerance));
+    cells_.resize(cols_ * rows_);
+    for (std::uint32_t i = 0; i < ring.size(); ++i) {
+      const Point& a = ring[i];
+      const Point& b = ring[(i + 1) % ring.size()];
+      const auto [c0, r0] = cell_of(a.cwiseMin(b) - Point::Constant(tolerance));
+      const auto [c1, r1] = cell_of(a.cwiseMax(b) + Point::Constant(tolerance));
+      for (std::size_t r = r0; r <= r1; ++r)
+        for (std::size_t c = c0; c <= c1; ++c) cells_[r * cols_ + c].push_back(i);
+    }
+  }
+
+  bool near(const Point& x) const {
+    if ((x.array() < lo_.array()).any() || (x.array() > hi_.array()).any()) return false;
+    const auto [c, r] = cell_of(x);
+    for (std::uint32_t i : cells_[r * cols_ + c]) {
+      if (distance_to_segment(x, ring_[i], ring_[(i + 1) % ring_.size()]) <= tolerance_) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::pair<std::size_t, std::size_t> cell_of(const Point& p) const {
+    const Point t = ((p - lo_).array() / cell_.array()).matrix();
+    const auto clamp = [](double v, std::size_t n) {
+      return std::min(static_cast<std::size_t>(std::max(v, 0.0)), n - 1);
+    };
+    return {clamp(t.x(), cols_), clamp(t.y(), rows_)};
+  }
+
+  const Polygon& ring_;
+  double tolerance_;
+  Point lo_, hi_, cell_;
+  std::size_t cols_ = 1, rows_ = 1;
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+bool on_ring(const Point& a, const Point& b, const RingNearness& ring) {
+  return ring.near(a) && ring.near(b) && ring.near((a + b) / 2);
 }
 
 Triangulation convert(Cdt& cdt, const Workspace& w, const std::vector<RegionShape>& regions,
@@ -583,6 +636,7 @@ Triangulation convert(Cdt& cdt, const Workspace& w, const std::vector<RegionShap
   for (const auto& cell : cells) cell_labels.push_back(labels.id(cell_label(cell, regions)));
 
   for (auto v : cdt.all_vertex_handles()) v->info() = kNoIndex;
+  const RingNearness boundary(w.boundary, tolerance);
   std::vector<Point> vertices;
   std::uint32_t next_triangle = 0;
   for (FaceHandle f : cdt.finite_face_handles()) {
@@ -610,7 +664,7 @@ Triangulation convert(Cdt& cdt, const Workspace& w, const std::vector<RegionShap
       } else {
         const Point& a = vertices[t.vertex[(i + 1) % 3]];
         const Point& b = vertices[t.vertex[(i + 2) % 3]];
-        t.edge_kind[i] = on_ring(a, b, w.boundary, tolerance) ? EdgeKind::Boundary : EdgeKind::Hole;
+        t.edge_kind[i] = on_ring(a, b, boundary) ? EdgeKind::Boundary : EdgeKind::Hole;
       }
     }
     t.label = cell_labels[f->info().cell];

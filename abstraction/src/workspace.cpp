@@ -1277,20 +1277,14 @@ bool free_space_contains(const Workspace& w, const Point& x) {
                      [&](const PolygonWithHoles& piece) { return piece_contains(piece, x); });
 }
 
-std::vector<ConstraintSegment> constraint_segments(const Workspace& w) {
-  // Each edge carries its index through the sweep; a piece where edges overlap carries all of
-  // theirs.
-  using Traits = CGAL::Arr_consolidated_curve_data_traits_2<CGAL::Arr_segment_traits_2<Kernel>, std::uint32_t>;
-  std::vector<Traits::Curve_2> edges;
-  std::vector<EPoint> edge_source;
+namespace {
+
+/// The edges of constraint_segments, in their order.
+std::vector<ConstraintSegment> constraint_edges(const Workspace& w) {
+  std::vector<ConstraintSegment> edges;
   auto add_ring = [&](const Polygon& ring) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
-      const Point& a = ring[i];
-      const Point& b = ring[(i + 1) % ring.size()];
-      if (a == b) continue;
-      edge_source.emplace_back(a.x(), a.y());
-      edges.emplace_back(ESegment(edge_source.back(), EPoint(b.x(), b.y())),
-                         static_cast<std::uint32_t>(edges.size()));
+      if (ring[i] != ring[(i + 1) % ring.size()]) edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
     }
   };
   for (const PolygonWithHoles& piece : w.free_space) {
@@ -1298,6 +1292,22 @@ std::vector<ConstraintSegment> constraint_segments(const Workspace& w) {
     for (const Polygon& hole : piece.holes) add_ring(hole);
   }
   for (const Region& r : w.regions) add_ring(r.polygon);
+  return edges;
+}
+
+}  // namespace
+
+std::vector<ConstraintSegment> constraint_segments(const Workspace& w) {
+  const std::vector<ConstraintSegment> input = constraint_edges(w);
+  // Each edge carries its index through the sweep; a piece where edges overlap carries all of
+  // theirs.
+  using Traits = CGAL::Arr_consolidated_curve_data_traits_2<CGAL::Arr_segment_traits_2<Kernel>, std::uint32_t>;
+  std::vector<Traits::Curve_2> edges;
+  std::vector<EPoint> edge_source;
+  for (const auto& [a, b] : input) {
+    edge_source.emplace_back(a.x(), a.y());
+    edges.emplace_back(ESegment(edge_source.back(), EPoint(b.x(), b.y())), static_cast<std::uint32_t>(edges.size()));
+  }
   std::vector<Traits::X_monotone_curve_2> pieces;
   Traits traits;
   CGAL::compute_subcurves(edges.begin(), edges.end(), std::back_inserter(pieces), false, traits);
