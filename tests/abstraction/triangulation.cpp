@@ -462,6 +462,31 @@ TEST_CASE("a hole touching the boundary: notch edges are Hole, the others Bounda
   CHECK(hole >= 13);     // notch: 3 + 3 + 1 (cut by "west"); inner hole: 6 (cut by "core")
 }
 
+TEST_CASE("edge kinds on a boundary of many edges: every wall edge on the circle is Boundary") {
+  // 2,000 boundary edges, so the boundary's bucket grid has many cells; a square hole.
+  Polygon circle;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = 2 * std::numbers::pi * i / 2000;
+    circle.emplace_back(10 + 9 * std::cos(t), 10 + 9 * std::sin(t));
+  }
+  MeshOptions refined;
+  refined.max_area = 0.5;
+  for (const MeshOptions& options : {MeshOptions{}, refined}) {
+    const Workspace w = room(circle, {rect(8, 8, 12, 12)}, {region("a", rect(4, 4, 6, 6))});
+    const Triangulation t = triangulate(w, options);
+    double boundary = 0, hole = 0;
+    for (const Triangle& tri : t.triangles()) {
+      for (int i = 0; i < 3; ++i) {
+        const double length = (vertex(t, tri, (i + 1) % 3) - vertex(t, tri, (i + 2) % 3)).norm();
+        if (tri.edge_kind[i] == EdgeKind::Boundary) boundary += length;
+        if (tri.edge_kind[i] == EdgeKind::Hole) hole += length;
+      }
+    }
+    CHECK(boundary == Approx(2000 * 2 * 9 * std::sin(std::numbers::pi / 2000)).epsilon(1e-12));
+    CHECK(hole == Approx(16).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("refinement respects max_area, max_edge and min_angle and keeps every constraint") {
   for (const auto& [world_name, w] : all_rooms()) {
     for (const auto& [mesh_name, options] : mesh_settings()) {
