@@ -204,6 +204,7 @@ class ProductBuilder {
     explore();
     number_pairs();
     emit();
+    a_.buchi_moves = successors_;
     return std::move(a_);
   }
 
@@ -365,7 +366,7 @@ class ProductBuilder {
   const Buchi& b_;
   const std::uint32_t num_buchi_;
   const std::size_t max_states_;
-  const CsrGraph successors_;
+  const CsrGraph successors_;  ///< successors_per_letter; kept as Product::buchi_moves
   const SystemSteps steps_;
   std::vector<std::uint32_t> start_buchi_;  ///< s0 of each Start state, by id
   std::size_t states_ = 0;
@@ -395,7 +396,7 @@ std::size_t Product::memory_bytes() const {
   auto bits = [](const std::vector<bool>& v) { return (v.capacity() + 7) / 8; };
   return bytes(graph.offsets) + bytes(graph.targets) + bytes(system) + bytes(buchi) +
          bytes(initial) + bytes(pairs.bits) + bytes(pairs.first_id) + bits(accepting) +
-         bits(halting);
+         bits(halting) + bytes(buchi_moves.offsets) + bytes(buchi_moves.targets);
 }
 
 Product build_product(const LetteredSystem& d, const Buchi& b, const ProductOptions& options) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -711,22 +712,18 @@ bool fits_levels(const Product& a, const std::vector<std::uint32_t>& goals, cons
   return most + static_cast<double>(a.num_states()) < static_cast<double>(kNoLevel);
 }
 
-/// The levels (kNoLevel: acceptance impossible). Start states get 0, below any value offered,
-/// so that they are never relaxed; finish_start_states values them.
-std::vector<std::uint32_t> levels(const Product& a, const CsrGraph& predecessors,
-                                  const std::vector<std::uint32_t>& goals, const Policy& policy) {
-  const std::size_t n = a.num_states();
-  std::vector<std::uint32_t> level(n, kNoLevel);
-  std::vector<std::uint32_t> goal_level(goals.size());
-  for (std::uint32_t p = 0; p < n; ++p) {
-    if (is_start(a, p)) level[p] = 0;
-  }
-  for (std::size_t i = 0; i < goals.size(); ++i) {
-    goal_level[i] = static_cast<std::uint32_t>(policy.cost[goals[i]]);
-    level[goals[i]] = goal_level[i];
-  }
+/// Breadth-first levels over a space of items (product state ids, or pair keys), level by
+/// level: `level` holds kNoLevel for the items to value and something smaller for those never
+/// to be relaxed; goal i (items `goals`, in the pass's order) has value goal_level[i] and joins
+/// the queue when its level starts, unless a smaller value beat it.
+/// `predecessors.for_each(u, f)` calls f(v) for each predecessor v of u.
+template <class Predecessors>
+void breadth_first_levels(const Predecessors& predecessors, const std::vector<std::uint32_t>& goals,
+                          const std::vector<std::uint32_t>& goal_level,
+                          std::vector<std::uint32_t>& level) {
+  for (std::size_t i = 0; i < goals.size(); ++i) level[goals[i]] = goal_level[i];
   std::vector<std::uint32_t> queue;
-  queue.reserve(n);
+  queue.reserve(level.size());
   std::size_t head = 0;
   std::size_t next_goal = 0;
   std::uint32_t current = goals.empty() ? 0 : goal_level.front();
@@ -739,21 +736,143 @@ std::vector<std::uint32_t> levels(const Product& a, const CsrGraph& predecessors
     const std::size_t level_end = queue.size();
     const std::uint32_t offered = current + 1;
     for (; head < level_end; ++head) {
-      for (std::uint32_t v : predecessors.successors(queue[head])) {
+      predecessors.for_each(queue[head], [&](std::uint32_t v) {
         if (offered < level[v]) {
           level[v] = offered;
           queue.push_back(v);
         }
-      }
+      });
     }
     current = offered;
+  }
+}
+
+std::vector<std::uint32_t> goal_levels(const std::vector<std::uint32_t>& goals, const Policy& policy) {
+  std::vector<std::uint32_t> goal_level(goals.size());
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    goal_level[i] = static_cast<std::uint32_t>(policy.cost[goals[i]]);
+  }
+  return goal_level;
+}
+
+/// A's predecessors on product state ids, from the reversed graph.
+struct ReversedGraph {
+  const CsrGraph& predecessors;
+
+  template <class F>
+  void for_each(std::uint32_t u, F&& f) const {
+    for (const std::uint32_t v : predecessors.successors(u)) f(v);
+  }
+};
+
+/// The levels by product state (kNoLevel: acceptance impossible), on the reversed graph of A.
+/// Start states get 0, below any value offered, so that they are never relaxed;
+/// finish_start_states values them.
+std::vector<std::uint32_t> levels_on_reversed_graph(const Product& a, const CsrGraph& predecessors,
+                                                    const std::vector<std::uint32_t>& goals,
+                                                    const Policy& policy) {
+  std::vector<std::uint32_t> level(a.num_states(), kNoLevel);
+  for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+    if (is_start(a, p)) level[p] = 0;
+  }
+  breadth_first_levels(ReversedGraph{predecessors}, goals, goal_levels(goals, policy), level);
+  return level;
+}
+
+/// A's predecessors without a reversed copy of its graph, on pair keys (PairIndex): those of
+/// (q', s') are the reachable pairs (q, s) with q → q' in D and s → s' on h(q') (Def. 5), from
+/// D's predecessors (a reversed copy of D, |S| times smaller than A's) and B's per letter
+/// (Product::buchi_moves). Start states are no pair, so they are never generated: nothing
+/// enters Start.
+class PairPredecessors {
+ public:
+  /// Only for a product that records its pairs and B's moves for `d`'s letters (build_product).
+  static bool applies(const Product& a, const LetteredSystem& d) {
+    const PairIndex& pairs = a.pairs;
+    if (pairs.shift >= 32 || (std::uint64_t{1} << pairs.shift) < a.buchi_states) return false;
+    const std::uint64_t keys = std::uint64_t{a.system_states} << pairs.shift;
+    const auto words = static_cast<std::size_t>((keys + 63) / 64);
+    return keys <= (std::uint64_t{1} << 32) && pairs.bits.size() == words &&
+           pairs.first_id.size() == words &&
+           a.buchi_moves.num_vertices() == d.letters.size() * a.buchi_states &&
+           a.buchi_moves.offsets.front() == 0 &&
+           a.buchi_moves.offsets.back() == a.buchi_moves.num_edges() &&
+           std::ranges::all_of(a.buchi_moves.targets,
+                               [&](std::uint32_t s2) { return s2 < a.buchi_states; }) &&
+           d.letter.size() == a.system_states &&
+           std::ranges::all_of(d.letter, [&](std::uint32_t l) { return l < d.letters.size(); });
+  }
+
+  PairPredecessors(const Product& a, const LetteredSystem& d)
+      : pairs_(a.pairs),
+        letter_(d.letter),
+        system_predecessors_(reversed(d.graph)),
+        buchi_predecessors_(predecessors_per_letter(a.buchi_moves, a.buchi_states)),
+        num_buchi_(static_cast<std::uint32_t>(a.buchi_states)) {}
+
+  template <class F>
+  void for_each(std::uint32_t key, F&& f) const {
+    const unsigned shift = pairs_.shift;
+    const std::uint32_t q2 = key >> shift;
+    const std::uint32_t s2 = key & ((std::uint32_t{1} << shift) - 1);
+    const std::uint32_t letter_base = letter_[q2] * num_buchi_;
+    for (const std::uint32_t from_row : buchi_predecessors_.successors(letter_base + s2)) {
+      const std::uint32_t s = from_row - letter_base;
+      for (const std::uint32_t q : system_predecessors_.successors(q2)) {
+        const std::uint32_t k = (q << shift) | s;
+        if (pairs_.contains(k)) f(k);
+      }
+    }
+  }
+
+ private:
+  /// B's moves reversed letter by letter: row letter · |S| + s' lists the rows letter · |S| + s
+  /// with s → s' on that letter.
+  static CsrGraph predecessors_per_letter(const CsrGraph& moves, std::size_t buchi_states) {
+    CsrGraph rows;  // moves as a graph on the rows: letter · |S| + s → letter · |S| + s'
+    rows.offsets = moves.offsets;
+    rows.targets.reserve(moves.num_edges());
+    for (std::uint32_t row = 0; row < moves.num_vertices(); ++row) {
+      const auto letter_base = static_cast<std::uint32_t>(row / buchi_states * buchi_states);
+      for (const std::uint32_t s2 : moves.successors(row)) rows.targets.push_back(letter_base + s2);
+    }
+    return detail::reversed_unchecked(rows);
+  }
+
+  const PairIndex& pairs_;
+  const std::vector<std::uint32_t>& letter_;
+  const CsrGraph system_predecessors_;
+  const CsrGraph buchi_predecessors_;
+  const std::uint32_t num_buchi_;
+};
+
+/// levels_on_reversed_graph's result by PairPredecessors: the pass runs on pair keys, so that
+/// it reads at random only the level array (no reversed graph to build and read, no id to
+/// compute per edge), and the levels are then listed in id order (ids are ranks of keys).
+std::vector<std::uint32_t> levels_on_pairs(const Product& a, const LetteredSystem& d,
+                                           const std::vector<std::uint32_t>& goals,
+                                           const Policy& policy) {
+  const PairIndex& pairs = a.pairs;
+  std::vector<std::uint32_t> level_of_key(
+      static_cast<std::size_t>(std::uint64_t{a.system_states} << pairs.shift), kNoLevel);
+  std::vector<std::uint32_t> goal_keys(goals.size());
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    goal_keys[i] = static_cast<std::uint32_t>(
+        PairIndex::key(a.system[goals[i]], a.buchi[goals[i]], pairs.shift));
+  }
+  breadth_first_levels(PairPredecessors(a, d), goal_keys, goal_levels(goals, policy), level_of_key);
+  std::vector<std::uint32_t> level(a.num_states(), kNoLevel);
+  for (std::uint32_t p = 0; p < a.num_states() && is_start(a, p); ++p) level[p] = 0;
+  for (std::size_t w = 0; w < pairs.bits.size(); ++w) {
+    std::uint32_t p = pairs.first_id[w];
+    for (std::uint64_t bits = pairs.bits[w]; bits != 0; bits &= bits - 1) {
+      level[p++] = level_of_key[w * 64 + static_cast<unsigned>(std::countr_zero(bits))];
+    }
   }
   return level;
 }
 
-void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
-                        const std::vector<std::uint32_t>& goals, Policy& policy) {
-  const std::vector<std::uint32_t> level = levels(a, predecessors, goals, policy);
+void breadth_first_pass(const Product& a, const std::vector<std::uint32_t>& level, Policy& policy) {
   for (std::uint32_t p = 0; p < a.num_states(); ++p) {
     const std::uint32_t l = level[p];
     if (l == kNoLevel || is_start(a, p)) continue;
@@ -761,9 +880,10 @@ void breadth_first_pass(const Product& a, const CsrGraph& predecessors,
       if (static_cast<double>(l) == policy.cost[p]) continue;  // p keeps its own step
       policy.own_cycle_cost[p] = kInfinity;
     }
+    // A select rather than a branch: whether a successor is one level below goes either way.
     std::uint32_t best = kNone;
     for (std::uint32_t w : a.graph.successors(p)) {
-      if (level[w] == l - 1 && w < best) best = w;
+      best = std::min(best, level[w] == l - 1 ? w : kNone);
     }
     policy.next[p] = best;
     policy.cost[p] = l;
@@ -826,7 +946,12 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
   policy.cost.assign(n, kInfinity);
   policy.own_cycle_cost.assign(n, kInfinity);
 
-  const CsrGraph predecessors = detail::reversed_unchecked(a.graph);
+  // A's predecessors as a reversed copy of its graph, made only for the searches that need it.
+  std::optional<CsrGraph> reversed_graph;
+  const auto predecessors = [&]() -> const CsrGraph& {
+    if (!reversed_graph) reversed_graph = detail::reversed_unchecked(a.graph);
+    return *reversed_graph;
+  };
   // The goals' own values V(g) = β × (halt cost, or shortest cycle cost).
   std::vector<std::uint32_t> cycle_goals;
   for (std::uint32_t p = 0; p < n; ++p) {
@@ -839,7 +964,7 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
     }
   }
   if (!cycle_goals.empty()) {
-    const std::vector<GoalBound> bounds = goal_bounds(a, *sccs, predecessors, costs, cycle_goals);
+    const std::vector<GoalBound> bounds = goal_bounds(a, *sccs, predecessors(), costs, cycle_goals);
     PathSearch cycles(a, sccs, costs, options.max_cycle_work, &bounds);
     for (std::uint32_t g : cycle_goals) {
       policy.own_cycle_cost[g] = cycles.cycle(g);
@@ -850,11 +975,14 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
 
   const std::vector<std::uint32_t> goals = goals_by_value(a, policy);
   if (costs.unit() && bucket_queue_fits(a, costs, goals, policy) && fits_levels(a, goals, policy)) {
-    breadth_first_pass(a, predecessors, goals, policy);
+    const std::vector<std::uint32_t> level =
+        PairPredecessors::applies(a, d) ? levels_on_pairs(a, d, goals, policy)
+                                        : levels_on_reversed_graph(a, predecessors(), goals, policy);
+    breadth_first_pass(a, level, policy);
   } else if (bucket_queue_fits(a, costs, goals, policy)) {
-    backward_pass(a, predecessors, costs, goals, BucketQueue(costs.max_edge_cost()), policy);
+    backward_pass(a, predecessors(), costs, goals, BucketQueue(costs.max_edge_cost()), policy);
   } else {
-    backward_pass(a, predecessors, costs, goals, HeapQueue(), policy);
+    backward_pass(a, predecessors(), costs, goals, HeapQueue(), policy);
   }
   finish_start_states(a, costs, policy);
   return policy;

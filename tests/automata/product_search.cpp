@@ -534,6 +534,40 @@ Plan plan(const Lts& lts, tlmp::logic::Formula f) {
   return p;
 }
 
+/// 1 … max_states - 1 states with min_degree … 2 edges each (fewer when a repeated edge is
+/// dropped, unless `repeats`), each of a, b in a label with probability 1/2, one initial state.
+Lts random_lts(std::uint32_t max_states, bool repeats, int min_degree = 0) {
+  const std::vector<std::string> props = {"a", "b"};
+  Lts d;
+  const auto n = uniform<std::uint32_t>(1, max_states);
+  d.out.resize(n);
+  d.labels.resize(n);
+  for (std::uint32_t q = 0; q < n; ++q) {
+    const auto degree = uniform(min_degree, 3);
+    for (int k = 0; k < degree; ++k) {
+      const auto t = uniform<std::uint32_t>(0, n);
+      if (repeats || std::find(d.out[q].begin(), d.out[q].end(), t) == d.out[q].end()) {
+        d.out[q].push_back(t);
+      }
+    }
+    for (const auto& name : props) {
+      if (uniform(0, 2) == 0) d.labels[q].push_back(name);
+    }
+  }
+  d.initial = {uniform<std::uint32_t>(0, n)};
+  return d;
+}
+
+/// A random LTL formula without next over a and b, of up to `max_size` nodes (logged).
+tlmp::logic::Formula random_plan_formula(std::size_t max_size) {
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  const std::vector<std::string> props = {"a", "b"};
+  const auto f = tlmp::logic::random_formula(rng, props, uniform<std::size_t>(1, max_size),
+                                             tlmp::logic::OperatorWeights::ltl_without_next());
+  RC_LOG() << tlmp::logic::to_string(f) << "\n";
+  return f;
+}
+
 /// Whether some run of `d` from an initial state of at most `max_length` states, closed into
 /// a cycle by an edge or halting in its last state, produces a word satisfying f.
 bool some_short_run_satisfies(const Lts& d, tlmp::logic::Formula f, std::size_t max_length) {
@@ -977,28 +1011,8 @@ TEST_CASE("end to end: random formulas on random systems", "[product_search]") {
   int unplanned = 0;
   check_property(
       "a plan's word satisfies the formula; no plan means no short satisfying run", 300, [&] {
-        const std::vector<std::string> props = {"a", "b"};
-        Lts d;
-        const auto n = uniform<std::uint32_t>(1, 5);
-        d.out.resize(n);
-        d.labels.resize(n);
-        for (std::uint32_t q = 0; q < n; ++q) {
-          const auto degree = uniform(0, 3);
-          for (int k = 0; k < degree; ++k) {
-            const auto t = uniform<std::uint32_t>(0, n);
-            if (std::find(d.out[q].begin(), d.out[q].end(), t) == d.out[q].end())
-              d.out[q].push_back(t);
-          }
-          for (const auto& name : props) {
-            if (uniform(0, 2) == 0) d.labels[q].push_back(name);
-          }
-        }
-        d.initial = {uniform<std::uint32_t>(0, n)};
-        std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
-        const auto f =
-            tlmp::logic::random_formula(rng, props, uniform<std::size_t>(1, 10),
-                                        tlmp::logic::OperatorWeights::ltl_without_next());
-        RC_LOG() << tlmp::logic::to_string(f) << "\n";
+        const Lts d = random_lts(5, false);
+        const auto f = random_plan_formula(10);
         const Plan p = plan(d, f);
         if (p.lasso) {
           ++planned;
@@ -1011,4 +1025,49 @@ TEST_CASE("end to end: random formulas on random systems", "[product_search]") {
       });
   CHECK(planned > 50);
   CHECK(unplanned > 50);
+}
+
+TEST_CASE("the hops search walks a built product backwards without reversing it",
+          "[product_search]") {
+  // build_product records B's moves (Product::buchi_moves), and the breadth-first pass then
+  // generates A's predecessors from D's and B's on pair keys; a copy of the product without
+  // them makes the pass reverse A's graph instead. The two must give the same policy: values,
+  // own goals and every tie.
+  int compared = 0;
+  int with_cycles = 0;
+  // Half of the formulas are recurrences, whose accepting states need cycles (cycle goals).
+  const std::vector<std::string> recurrences = {
+      "G F a & G F b", "G F (a & !b) & G F b", "G (a -> F b) & G F a", "G F a & G !b",
+      "G F a & F G !b", "G F !a & G F (a & b)"};
+  check_property("pair predecessors = the reversed graph", 400, [&] {
+    const Lts lts = random_lts(30, true, 1);
+    const auto f = uniform(0, 2) == 0
+                       ? random_plan_formula(12)
+                       : tlmp::logic::parse_formula_or_throw(
+                             recurrences[uniform<std::size_t>(0, recurrences.size())]);
+    const auto b = tlmp::automata::translate(f);
+    const LetteredSystem d = tlmp::automata::lettered_system(lts, b);
+    const Product a = build_product(d, b);
+    RC_ASSERT(a.buchi_moves.num_vertices() == d.letters.size() * b.num_states());
+    Product by_graph = a;
+    by_graph.buchi_moves = tlmp::automata::CsrGraph{};
+    const Sccs sccs = tlmp::automata::strongly_connected_components(a.graph);
+    SearchOptions options;
+    options.beta = static_cast<double>(uniform(0, 3));
+    const Policy implicit = feedback_policy(a, d, sccs, options);
+    const Policy reversed = feedback_policy(by_graph, d, sccs, options);
+    RC_ASSERT(implicit.cost == reversed.cost);
+    RC_ASSERT(implicit.next == reversed.next);
+    RC_ASSERT(implicit.own_cycle_cost == reversed.own_cycle_cost);
+    ++compared;
+    // Cycle goals: accepting states on a cycle, without the stutter loop.
+    for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+      if (a.accepting[p] && !a.halting[p] && implicit.can_accept(p) && a.system[p] != kStart) {
+        ++with_cycles;
+        break;
+      }
+    }
+  });
+  CHECK(compared == 400);
+  CHECK(with_cycles > 40);
 }

@@ -183,6 +183,14 @@ struct Product {
 
   /// The reachable (q, s) pairs and their ids (find).
   PairIndex pairs;
+
+  /// B's moves as the product read them, per letter of the LetteredSystem it was built from:
+  /// row letter · |S| + s lists the distinct s' with s → s' on that letter, sorted. With
+  /// `pairs` it gives A's predecessors without a reversed copy of `graph`: the predecessors of
+  /// (q', s') are the reachable (q, s) with q → q' in D and s' in row h(q') · |S| + s, which is
+  /// how the hops search walks A backwards (feedback_policy). build_product fills it; a
+  /// Product assembled by hand leaves it without rows, and the searches then reverse `graph`.
+  CsrGraph buchi_moves;
 };
 
 /// Builds the reachable product from the (Start, s0) states in two passes: a breadth-first
