@@ -110,11 +110,30 @@ CsrGraph successors_per_letter(const Buchi& b, const std::vector<Valuation>& let
   return table;
 }
 
-/// One step of D': a distinct successor q' and its letter h(q'), side by side so that an
-/// expansion reads one contiguous run instead of three scattered arrays.
+/// B's row of one (letter, s) as the inner loop reads it, in one load: a single successor (the
+/// common case: B is often deterministic on a letter) is held directly, so that it costs no
+/// second, dependent load; otherwise `first` is the row's offset in successors_per_letter.
+struct BuchiRow {
+  std::uint32_t first;
+  std::uint32_t count;
+};
+
+std::vector<BuchiRow> buchi_rows(const CsrGraph& successors) {
+  std::vector<BuchiRow> rows(successors.num_vertices());
+  for (std::uint32_t row = 0; row < rows.size(); ++row) {
+    const std::uint32_t count = successors.end_edge(row) - successors.first_edge(row);
+    rows[row] = {count == 1 ? successors.targets[successors.first_edge(row)] : successors.first_edge(row),
+                 count};
+  }
+  return rows;
+}
+
+/// One step of D': a distinct successor q' and the first of its letter's rows of B
+/// (h(q') · |S|), side by side so that an expansion reads one contiguous run instead of three
+/// scattered arrays.
 struct Step {
   std::uint32_t target;
-  std::uint32_t letter;
+  std::uint32_t letter_row;
 };
 
 /// D' as the inner loop reads it: row q lists q's distinct successors, row |Q| (Start) the
@@ -129,7 +148,7 @@ struct SystemSteps {
   }
 };
 
-SystemSteps system_steps(const LetteredSystem& d) {
+SystemSteps system_steps(const LetteredSystem& d, std::uint32_t buchi_states) {
   const std::size_t n = d.graph.num_vertices();
   SystemSteps out;
   out.offsets.reserve(n + 2);
@@ -140,7 +159,7 @@ SystemSteps system_steps(const LetteredSystem& d) {
     for (const std::uint32_t q2 : successors) {
       if (listed_for[q2] == row) continue;
       listed_for[q2] = row;
-      out.steps.push_back(Step{q2, d.letter[q2]});
+      out.steps.push_back(Step{q2, d.letter[q2] * buchi_states});
     }
     if (out.steps.size() > std::numeric_limits<std::uint32_t>::max()) {
       throw ProductLimit("build_product: the system has more than 2^32 - 1 edges");
@@ -193,7 +212,8 @@ class ProductBuilder {
         num_buchi_(static_cast<std::uint32_t>(b.num_states())),
         max_states_(std::min<std::size_t>(options.max_states, kNone - 1)),
         successors_(successors_per_letter(b, d.letters)),
-        steps_(system_steps(d)) {
+        rows_(buchi_rows(successors_)),
+        steps_(system_steps(d, num_buchi_)) {
     a_.system_states = d.graph.num_vertices();
     a_.buchi_states = b.num_states();
     a_.pairs.shift = pair_shift(a_.system_states, a_.buchi_states);
@@ -227,9 +247,12 @@ class ProductBuilder {
   template <class F>
   void for_each_successor(std::uint32_t row_q, std::uint32_t s, F&& f) const {
     for (const Step step : steps_.of(row_q)) {
-      const std::size_t row = std::size_t{step.letter} * num_buchi_ + s;
-      const std::uint32_t end = successors_.offsets[row + 1];
-      for (std::uint32_t e = successors_.offsets[row]; e < end; ++e) {
+      const BuchiRow row = rows_[step.letter_row + s];
+      if (row.count == 1) {
+        f(step.target, row.first);
+        continue;
+      }
+      for (std::uint32_t e = row.first; e < row.first + row.count; ++e) {
         f(step.target, successors_.targets[e]);
       }
     }
@@ -367,6 +390,7 @@ class ProductBuilder {
   const std::uint32_t num_buchi_;
   const std::size_t max_states_;
   const CsrGraph successors_;  ///< successors_per_letter; kept as Product::buchi_moves
+  const std::vector<BuchiRow> rows_;  ///< successors_ as for_each_successor reads it
   const SystemSteps steps_;
   std::vector<std::uint32_t> start_buchi_;  ///< s0 of each Start state, by id
   std::size_t states_ = 0;
@@ -403,6 +427,11 @@ Product build_product(const LetteredSystem& d, const Buchi& b, const ProductOpti
   check_system(d);
   if (b.num_states() >= kNone) {
     throw ProductLimit("build_product: the Büchi automaton has too many states for 32-bit ids");
+  }
+  if (static_cast<std::uint64_t>(d.letters.size()) * b.num_states() >= kNone) {
+    throw ProductLimit("build_product: " + std::to_string(d.letters.size()) + " letters × " +
+                       std::to_string(b.num_states()) +
+                       " Büchi states are too many rows of B's moves for 32-bit ids");
   }
   return ProductBuilder(d, b, options).run();
 }

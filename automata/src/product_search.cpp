@@ -118,7 +118,13 @@ bool edges_within(const std::vector<std::uint32_t>& targets, std::size_t low, st
 void check_product(const Product& a, const LetteredSystem& d) {
   check_product_shape(a, d);
   const std::size_t n = a.num_states();
+  // One OR-ed comparison per state without an early exit (vectorised); the search for the
+  // culprit only when there is one.
+  std::uint32_t decreases = 0;
   for (std::size_t p = 0; p < n; ++p) {
+    decreases |= static_cast<std::uint32_t>(a.graph.offsets[p] > a.graph.offsets[p + 1]);
+  }
+  for (std::size_t p = 0; decreases != 0 && p < n; ++p) {
     if (a.graph.offsets[p] > a.graph.offsets[p + 1]) {
       bad_input("Product::graph offsets decrease at state " + str(p));
     }
