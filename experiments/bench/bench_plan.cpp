@@ -88,7 +88,7 @@ constexpr std::string_view kThpTunable = "glibc.malloc.hugetlb=1";
 /// The cost model `length` is measured up to this many (nominal) triangles.
 constexpr double kLengthUpTo = 1e5;
 /// P_MAS_TG (Python, networkx) on the 100 × 100 grid, coverage task, 160,000 product states,
-/// measured on this machine (issue 5).
+/// as measured on the project machine when issue 5 was filed (not rerun here).
 constexpr double kPmasTgSeconds = 19;
 
 struct Task {
@@ -719,7 +719,7 @@ void print_summary(const std::map<Key, Outcome>& results) {
   if (const Measured* m = find(WorldKind::Grid, 71)) {
     std::printf("- P_MAS_TG's 100 × 100 grid has 10,000 cells, 160,000 product states: the same size here is the "
                 "71 × 71 grid (%zu triangles, %zu product states), product + search %s ms, Planner %s ms — "
-                "%.0f× faster than P_MAS_TG's %.0f s on this machine.\n",
+                "%.0f× faster than P_MAS_TG's %.0f s (measured on the project machine of issue 5).\n",
                 m->triangles, m->product_states, ms(m->product_plus_search()).c_str(), ms(m->planner_s).c_str(),
                 kPmasTgSeconds / m->planner_s, kPmasTgSeconds);
   }
