@@ -23,6 +23,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -33,6 +34,7 @@
 #include <utility>
 #include <vector>
 
+#include "tlmp/abstraction/segment_grid.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 
 namespace tlmp::abstraction {
@@ -149,13 +151,6 @@ void check_options(const MeshOptions& options) {
 }
 
 // ---- plain geometry with a tolerance (for the checks) ----
-
-double distance_to_segment(const Point& x, const Point& a, const Point& b) {
-  const Point d = b - a;
-  const double length2 = d.squaredNorm();
-  const double s = length2 > 0 ? std::clamp((x - a).dot(d) / length2, 0.0, 1.0) : 0.0;
-  return (x - (a + s * d)).norm();
-}
 
 double distance_to_ring(const Point& x, const Polygon& ring) {
   double d = std::numeric_limits<double>::infinity();
@@ -368,66 +363,16 @@ void drop_constraints_outside_domain(Cdt& cdt) {
   }
 }
 
-/// The constrained edges, bucketed in a uniform grid, for "is any constraint within r of x".
-class ConstraintGrid {
- public:
-  ConstraintGrid(const Cdt& cdt, double clearance) : clearance_(clearance) {
-    for (const Cdt::Edge& e : cdt.finite_edges()) {
-      if (!e.first->is_constrained(e.second)) continue;
-      segments_.push_back({from_cgal(e.first->vertex(Cdt::cw(e.second))->point()),
-                           from_cgal(e.first->vertex(Cdt::ccw(e.second))->point())});
-    }
-    if (segments_.empty()) return;
-    lo_ = hi_ = segments_[0][0];
-    for (const auto& s : segments_) {
-      for (const Point& p : s) {
-        lo_ = lo_.cwiseMin(p);
-        hi_ = hi_.cwiseMax(p);
-      }
-    }
-    cols_ = static_cast<std::size_t>((hi_.x() - lo_.x()) / clearance_) + 1;
-    rows_ = static_cast<std::size_t>((hi_.y() - lo_.y()) / clearance_) + 1;
-    cells_.resize(cols_ * rows_);
-    // Samples every clearance/2 along each segment: a segment within `clearance` of x has a
-    // sample within 1.25 clearance of it, so two cells around x's cell are enough.
-    for (std::uint32_t i = 0; i < segments_.size(); ++i) {
-      const Point& a = segments_[i][0];
-      const Point& b = segments_[i][1];
-      const auto steps = static_cast<std::size_t>((b - a).norm() / (clearance_ / 2)) + 1;
-      for (std::size_t k = 0; k <= steps; ++k) {
-        auto& cell = cells_[cell_of(a + (b - a) * (static_cast<double>(k) / static_cast<double>(steps)))];
-        if (cell.empty() || cell.back() != i) cell.push_back(i);
-      }
-    }
+/// The constrained edges of the CDT.
+std::vector<Segment> constrained_segments(const Cdt& cdt) {
+  std::vector<Segment> segments;
+  for (const Cdt::Edge& e : cdt.finite_edges()) {
+    if (!e.first->is_constrained(e.second)) continue;
+    segments.push_back({from_cgal(e.first->vertex(Cdt::cw(e.second))->point()),
+                        from_cgal(e.first->vertex(Cdt::ccw(e.second))->point())});
   }
-
-  bool near(const Point& x) const {
-    if (segments_.empty()) return false;
-    const double cx = std::floor((x.x() - lo_.x()) / clearance_), cy = std::floor((x.y() - lo_.y()) / clearance_);
-    for (double row = cy - 2; row <= cy + 2; ++row) {
-      for (double col = cx - 2; col <= cx + 2; ++col) {
-        if (row < 0 || col < 0 || row >= static_cast<double>(rows_) || col >= static_cast<double>(cols_)) continue;
-        for (std::uint32_t i : cells_[static_cast<std::size_t>(row) * cols_ + static_cast<std::size_t>(col)]) {
-          if (distance_to_segment(x, segments_[i][0], segments_[i][1]) < clearance_) return true;
-        }
-      }
-    }
-    return false;
-  }
-
- private:
-  std::size_t cell_of(const Point& p) const {
-    const auto col = std::min(static_cast<std::size_t>((p.x() - lo_.x()) / clearance_), cols_ - 1);
-    const auto row = std::min(static_cast<std::size_t>((p.y() - lo_.y()) / clearance_), rows_ - 1);
-    return row * cols_ + col;
-  }
-
-  double clearance_;
-  std::vector<std::array<Point, 2>> segments_;
-  Point lo_ = Point::Zero(), hi_ = Point::Zero();
-  std::size_t cols_ = 0, rows_ = 0;
-  std::vector<std::vector<std::uint32_t>> cells_;
-};
+  return segments;
+}
 
 /// With a size bound, Delaunay refinement from the coarse CDT would insert every vertex one by
 /// one while nearly every face is in its bad-face queue (a balanced tree keyed by the faces'
@@ -451,7 +396,9 @@ std::size_t seed_lattice(Cdt& cdt, const MeshOptions& options) {
     }
   }
   if (!lo.allFinite()) return 0;
-  const ConstraintGrid constraints(cdt, spacing / 2);
+  // "Is a constraint closer than half a spacing" (strictly), on cells of that clearance.
+  const SegmentGrid constraints(constrained_segments(cdt), spacing / 2, SegmentGrid::Bound::Open,
+                                Point::Constant(spacing / 2));
   std::vector<CgalPoint> seeds;
   FaceHandle hint;
   const double row_height = spacing * std::sqrt(3.0) / 2;
@@ -572,59 +519,24 @@ std::vector<std::uint32_t> cell_label(const std::vector<FaceHandle>& cell,
   return label;
 }
 
-/// "Is x within the tolerance of the ring", in O(1) for rings of any size: the ring's edges,
-/// each widened by the tolerance, bucketed in a uniform grid of about one cell per edge. (A scan
-/// of the ring per query made converting a world with a 10^5-edge boundary quadratic: 138 s.)
-class RingNearness {
- public:
-  RingNearness(const Polygon& ring, double tolerance) : ring_(ring), tolerance_(tolerance) {
-    lo_ = hi_ = ring.front();
-    for (const Point& p : ring) {
-      lo_ = lo_.cwiseMin(p);
-      hi_ = hi_.cwiseMax(p);
-    }
-    lo_ -= Point::Constant(tolerance);
-    hi_ += Point::Constant(tolerance);
-    const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(ring.size()))));
-    cols_ = rows_ = std::max<std::size_t>(side, 1);
-    cell_ = ((hi_ - lo_) / static_cast<double>(side)).cwiseMax(Point::Constant(tolerance));
-    cells_.resize(cols_ * rows_);
-    for (std::uint32_t i = 0; i < ring.size(); ++i) {
-      const Point& a = ring[i];
-      const Point& b = ring[(i + 1) % ring.size()];
-      const auto [c0, r0] = cell_of(a.cwiseMin(b) - Point::Constant(tolerance));
-      const auto [c1, r1] = cell_of(a.cwiseMax(b) + Point::Constant(tolerance));
-      for (std::size_t r = r0; r <= r1; ++r)
-        for (std::size_t c = c0; c <= c1; ++c) cells_[r * cols_ + c].push_back(i);
-    }
+/// "Is x within the tolerance of the ring" for rings of any size: a SegmentGrid of the ring's
+/// edges with about one cell per edge, and cells no smaller than the tolerance. (A scan of the
+/// ring per query made converting a world with a 10^5-edge boundary quadratic: 138 s.)
+SegmentGrid ring_nearness(const Polygon& ring, double tolerance) {
+  std::vector<Segment> edges;
+  edges.reserve(ring.size());
+  Point lo = ring.front(), hi = ring.front();
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
+    lo = lo.cwiseMin(ring[i]);
+    hi = hi.cwiseMax(ring[i]);
   }
+  const double side = std::ceil(std::sqrt(static_cast<double>(ring.size())));
+  const Point cell = ((hi - lo) / std::max(side, 1.0)).cwiseMax(Point::Constant(tolerance));
+  return SegmentGrid(std::move(edges), tolerance, SegmentGrid::Bound::Closed, cell);
+}
 
-  bool near(const Point& x) const {
-    if ((x.array() < lo_.array()).any() || (x.array() > hi_.array()).any()) return false;
-    const auto [c, r] = cell_of(x);
-    for (std::uint32_t i : cells_[r * cols_ + c]) {
-      if (distance_to_segment(x, ring_[i], ring_[(i + 1) % ring_.size()]) <= tolerance_) return true;
-    }
-    return false;
-  }
-
- private:
-  std::pair<std::size_t, std::size_t> cell_of(const Point& p) const {
-    const Point t = ((p - lo_).array() / cell_.array()).matrix();
-    const auto clamp = [](double v, std::size_t n) {
-      return std::min(static_cast<std::size_t>(std::max(v, 0.0)), n - 1);
-    };
-    return {clamp(t.x(), cols_), clamp(t.y(), rows_)};
-  }
-
-  const Polygon& ring_;
-  double tolerance_;
-  Point lo_, hi_, cell_;
-  std::size_t cols_ = 1, rows_ = 1;
-  std::vector<std::vector<std::uint32_t>> cells_;
-};
-
-bool on_ring(const Point& a, const Point& b, const RingNearness& ring) {
+bool on_ring(const Point& a, const Point& b, const SegmentGrid& ring) {
   return ring.near(a) && ring.near(b) && ring.near((a + b) / 2);
 }
 
@@ -636,7 +548,7 @@ Triangulation convert(Cdt& cdt, const Workspace& w, const std::vector<RegionShap
   for (const auto& cell : cells) cell_labels.push_back(labels.id(cell_label(cell, regions)));
 
   for (auto v : cdt.all_vertex_handles()) v->info() = kNoIndex;
-  const RingNearness boundary(w.boundary, tolerance);
+  const SegmentGrid boundary = ring_nearness(w.boundary, tolerance);
   std::vector<Point> vertices;
   std::uint32_t next_triangle = 0;
   for (FaceHandle f : cdt.finite_face_handles()) {
