@@ -867,8 +867,8 @@ std::vector<std::uint32_t> levels_on_pairs(const Product& a, const LetteredSyste
         PairIndex::key(a.system[goals[i]], a.buchi[goals[i]], pairs.shift));
   }
   breadth_first_levels(PairPredecessors(a, d), goal_keys, goal_levels(goals, policy), level_of_key);
+  // Start states keep kNoLevel: they are no pair, and breadth_first_pass skips them.
   std::vector<std::uint32_t> level(a.num_states(), kNoLevel);
-  for (std::uint32_t p = 0; p < a.num_states() && is_start(a, p); ++p) level[p] = 0;
   for (std::size_t w = 0; w < pairs.bits.size(); ++w) {
     std::uint32_t p = pairs.first_id[w];
     for (std::uint64_t bits = pairs.bits[w]; bits != 0; bits &= bits - 1) {

@@ -5,7 +5,6 @@
 /// to a constraint are dropped) and its Boundary-or-Hole test of edges against the workspace's
 /// boundary ring (docs/abstraction.md).
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -15,7 +14,8 @@
 
 namespace tlmp::abstraction {
 
-using Segment = std::array<Point, 2>;
+/// A segment from [0] to [1]: the workspace's ConstraintSegment (one type for both).
+using Segment = ConstraintSegment;
 
 /// Euclidean distance from x to the segment ab (to a when a == b).
 double distance_to_segment(const Point& x, const Point& a, const Point& b);
