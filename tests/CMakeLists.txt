@@ -2,6 +2,18 @@ find_package(Catch2 2 REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(Catch)
 
+# One precompiled header for the module tests: parsing Catch2 and RapidCheck costs about 2-4 s
+# of each of their ~70 translation units, and CI builds them twice (test and asan presets).
+# GCC rejects a stale or mismatched header loudly (-Winvalid-pch, an error under -Werror).
+add_library(tlmp_test_pch OBJECT support/pch.cpp)
+target_link_libraries(tlmp_test_pch PRIVATE Catch2::Catch2 rapidcheck rapidcheck_catch tlmp::options)
+target_compile_definitions(tlmp_test_pch PRIVATE
+  TLMP_BENCHMARKS_DIR="${PROJECT_SOURCE_DIR}/experiments/benchmarks"
+  TLMP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_precompile_headers(tlmp_test_pch PRIVATE
+  <catch2/catch.hpp> <rapidcheck.h> <rapidcheck/catch.h>
+  <algorithm> <cmath> <cstdint> <map> <optional> <set> <sstream> <string> <vector>)
+
 # One test executable per source file, so that a module's tests build and fail independently:
 # tests/<module>/<name>.cpp becomes test_<module>_<name>, registered test case by test case.
 function(tlmp_add_module_tests module)
@@ -16,6 +28,7 @@ function(tlmp_add_module_tests module)
     target_compile_definitions(${target} PRIVATE
       TLMP_BENCHMARKS_DIR="${PROJECT_SOURCE_DIR}/experiments/benchmarks"
       TLMP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    target_precompile_headers(${target} REUSE_FROM tlmp_test_pch)
     catch_discover_tests(${target} TEST_PREFIX "${module}/${name}: ")
   endforeach()
 endfunction()

@@ -535,10 +535,17 @@ TEST_CASE("terminal field k (c − x): Converged near c, samples on the exponent
     RC_ASSERT(r.reason == StopReason::Converged);
     RC_ASSERT(r.crossings.empty());
     RC_ASSERT((r.x - c).norm() * k < options.halt_speed);
-    // Global error of the integration at rtol 1e-10 over the ~ln(10^7)/k time units of decay:
-    // a few 1e-9 per unit of |x0 - c|, so 1e-8 × (1 + |x0 - c|).
-    for (const Sample& s : samples)
-      RC_ASSERT((s.x - (c + std::exp(-k * s.t) * (x0 - c))).norm() <= 1e-8 * (1 + (x0 - c).norm()));
+    // Global error of the integration over the ~ln(10^7)/k time units of decay. CVODE bounds
+    // each step's local error by rtol · |x_i| + atol (rtol 1e-10, atol 1e-12), and |x| is of
+    // the order of |c| + |x0 - c|, not of |x0 - c| alone: with c about 5 away from the origin,
+    // 2e-8 has been seen for |x0 - c| = 0.2. The errors add up over the steps (a contracting
+    // flow damps but does not undo them): at most 3.2e-9 per unit of 1 + |c| + |x0 - c| was
+    // seen in 3,000 cases, so the bound is 1e-8 per unit.
+    const double scale = 1 + c.norm() + (x0 - c).norm();
+    for (const Sample& s : samples) {
+      const double error = (s.x - (c + std::exp(-k * s.t) * (x0 - c))).norm();
+      RC_ASSERT(error <= 1e-8 * scale);
+    }
     // Converged is reported at the first output point whose numerical speed |u(x)| is below
     // halt_speed: the sample before the last one is still at or above it.
     RC_ASSERT(samples.size() >= 2u);
