@@ -34,6 +34,7 @@
 #include <utility>
 #include <vector>
 
+#include "tlmp/abstraction/ring_bands.hpp"
 #include "tlmp/abstraction/segment_grid.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 
@@ -152,37 +153,42 @@ void check_options(const MeshOptions& options) {
 
 // ---- plain geometry with a tolerance (for the checks) ----
 
-double distance_to_ring(const Point& x, const Polygon& ring) {
-  double d = std::numeric_limits<double>::infinity();
+/// "Is x within the tolerance of the ring" for rings of any size: a SegmentGrid of the ring's
+/// edges with about one cell per edge, and cells no smaller than the tolerance. (A scan of the
+/// ring per query made converting a world with a 10^5-edge boundary quadratic: 138 s.)
+SegmentGrid ring_nearness(const Polygon& ring, double tolerance) {
+  std::vector<Segment> edges;
+  edges.reserve(ring.size());
+  Point lo = ring.front(), hi = ring.front();
   for (std::size_t i = 0; i < ring.size(); ++i) {
-    d = std::min(d, distance_to_segment(x, ring[i], ring[(i + 1) % ring.size()]));
+    edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
+    lo = lo.cwiseMin(ring[i]);
+    hi = hi.cwiseMax(ring[i]);
   }
-  return d;
-}
-
-/// Crossing-number test, reliable away from the ring (callers first rule out points near it).
-bool ring_contains(const Polygon& ring, const Point& x) {
-  bool inside = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Point& a = ring[i];
-    const Point& b = ring[j];
-    if ((a.y() > x.y()) != (b.y() > x.y()) &&
-        x.x() < a.x() + (x.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
-      inside = !inside;
-    }
-  }
-  return inside;
+  const double side = std::ceil(std::sqrt(static_cast<double>(ring.size())));
+  const Point cell = ((hi - lo) / std::max(side, 1.0)).cwiseMax(Point::Constant(tolerance));
+  return SegmentGrid(std::move(edges), tolerance, SegmentGrid::Bound::Closed, cell);
 }
 
 enum class Side { Inside, Outside, Near };
 
-/// Where a region's (closed) polygon is, with its bounding box for a quick rejection.
+/// Where a region's (closed) polygon is, with its bounding box for a quick rejection. A probe
+/// reads only the ring's edges near it (a scan per probe made the observation check quadratic
+/// in the ring's size): the nearness test is a SegmentGrid of the ring and the containment
+/// test a RingBands, both giving a scan's exact answers.
 struct RegionShape {
   Polygon ring;
   std::vector<CgalPoint> cgal_ring;
   Point lo, hi;
+  double tolerance;
+  SegmentGrid near_ring;
+  RingBands bands;
 
-  explicit RegionShape(const Polygon& polygon) : ring(polygon) {
+  RegionShape(const Polygon& polygon, double tolerance_)
+      : ring(polygon),
+        tolerance(tolerance_),
+        near_ring(ring_nearness(polygon, tolerance_)),
+        bands(polygon) {
     lo = hi = ring.front();
     for (const Point& p : ring) {
       lo = lo.cwiseMin(p);
@@ -191,12 +197,13 @@ struct RegionShape {
     }
   }
 
-  Side side(const Point& x, double tolerance) const {
+  /// Near: within the tolerance of the ring (closed); otherwise inside or outside it.
+  Side side(const Point& x) const {
     if ((x.array() < lo.array() - tolerance).any() || (x.array() > hi.array() + tolerance).any()) {
       return Side::Outside;
     }
-    if (distance_to_ring(x, ring) <= tolerance) return Side::Near;
-    return ring_contains(ring, x) ? Side::Inside : Side::Outside;
+    if (near_ring.near(x)) return Side::Near;
+    return bands.contains(x) ? Side::Inside : Side::Outside;
   }
 
   /// Exact closed containment (CGAL's filtered predicates); nullopt when x is on the boundary.
@@ -519,23 +526,6 @@ std::vector<std::uint32_t> cell_label(const std::vector<FaceHandle>& cell,
   return label;
 }
 
-/// "Is x within the tolerance of the ring" for rings of any size: a SegmentGrid of the ring's
-/// edges with about one cell per edge, and cells no smaller than the tolerance. (A scan of the
-/// ring per query made converting a world with a 10^5-edge boundary quadratic: 138 s.)
-SegmentGrid ring_nearness(const Polygon& ring, double tolerance) {
-  std::vector<Segment> edges;
-  edges.reserve(ring.size());
-  Point lo = ring.front(), hi = ring.front();
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    edges.push_back({ring[i], ring[(i + 1) % ring.size()]});
-    lo = lo.cwiseMin(ring[i]);
-    hi = hi.cwiseMax(ring[i]);
-  }
-  const double side = std::ceil(std::sqrt(static_cast<double>(ring.size())));
-  const Point cell = ((hi - lo) / std::max(side, 1.0)).cwiseMax(Point::Constant(tolerance));
-  return SegmentGrid(std::move(edges), tolerance, SegmentGrid::Bound::Closed, cell);
-}
-
 bool on_ring(const Point& a, const Point& b, const SegmentGrid& ring) {
   return ring.near(a) && ring.near(b) && ring.near((a + b) / 2);
 }
@@ -594,8 +584,7 @@ Triangulation convert(Cdt& cdt, const Workspace& w, const std::vector<RegionShap
 /// The first triangle whose probe points contradict its label (see observation_violation).
 std::optional<std::string> first_violation(const Triangulation& t,
                                            const std::vector<RegionShape>& regions,
-                                           const std::vector<std::string>& names,
-                                           double tolerance) {
+                                           const std::vector<std::string>& names) {
   for (std::size_t id = 0; id < t.num_triangles(); ++id) {
     const Triangle& tri = t.triangles()[id];
     const auto& label = t.label_sets()[tri.label];
@@ -609,7 +598,7 @@ std::optional<std::string> first_violation(const Triangulation& t,
       const bool labelled = std::binary_search(label.begin(), label.end(), r);
       const Side forbidden = labelled ? Side::Outside : Side::Inside;
       for (const Point& p : probes) {
-        if (regions[r].side(p, tolerance) != forbidden) continue;
+        if (regions[r].side(p) != forbidden) continue;
         return "triangulation is not observation preserving: triangle " + std::to_string(id) +
                (labelled ? " is labelled " : " is not labelled ") + names[r] + " but its point " +
                point_text(p) + " is " + (labelled ? "outside" : "inside") + " the region";
@@ -619,11 +608,11 @@ std::optional<std::string> first_violation(const Triangulation& t,
   return std::nullopt;
 }
 
-std::vector<RegionShape> region_shapes(const Workspace& w) {
+std::vector<RegionShape> region_shapes(const Workspace& w, double tolerance) {
   std::vector<RegionShape> regions;
   for (const Region& r : w.regions) {
     if (r.polygon.size() < 3) throw std::invalid_argument("triangulate: region " + r.name + " has no polygon");
-    regions.emplace_back(r.polygon);
+    regions.emplace_back(r.polygon, tolerance);
   }
   return regions;
 }
@@ -643,8 +632,8 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
     throw std::invalid_argument(
         "triangulate: the workspace has no free space (build it with make_workspace or load_world)");
   }
-  const std::vector<RegionShape> regions = region_shapes(w);
   const double tolerance = world_tolerance(w);
+  const std::vector<RegionShape> regions = region_shapes(w, tolerance);
 
   double cgal_seconds = 0;
   Cdt cdt;
@@ -675,7 +664,7 @@ Triangulation triangulate(const Workspace& w, const MeshOptions& options, Triang
                                "): constraint crossings too close to one another; try other mesh options");
     }
   }();
-  if (auto violation = first_violation(result, regions, region_names(w), tolerance)) {
+  if (auto violation = first_violation(result, regions, region_names(w))) {
     throw TriangulationError(*violation);
   }
   if (stats) {
@@ -691,7 +680,7 @@ std::optional<std::string> observation_violation(const Triangulation& t, const W
     return "the triangulation has " + std::to_string(t.region_names().size()) +
            " regions, the workspace " + std::to_string(w.regions.size());
   }
-  return first_violation(t, region_shapes(w), region_names(w), world_tolerance(w));
+  return first_violation(t, region_shapes(w, world_tolerance(w)), region_names(w));
 }
 
 }  // namespace tlmp::abstraction

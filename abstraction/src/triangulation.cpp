@@ -162,8 +162,11 @@ void Triangulation::build_locator() {
   cell_size_ = std::max({cell_size_, extent.x() / (4 * n), extent.y() / (4 * n),
                          std::numeric_limits<double>::min()});
   grid_min_ = lo;
-  grid_cols_ = static_cast<std::size_t>(extent.x() / cell_size_) + 1;
-  grid_rows_ = static_cast<std::size_t>(extent.y() / cell_size_) + 1;
+  const auto size_grid = [&] {
+    grid_cols_ = static_cast<std::size_t>(extent.x() / cell_size_) + 1;
+    grid_rows_ = static_cast<std::size_t>(extent.y() / cell_size_) + 1;
+  };
+  size_grid();
 
   auto cell_range = [&](std::uint32_t t) {
     Point a = vertices_[triangles_[t].vertex[0]], b = a;
@@ -179,9 +182,25 @@ void Triangulation::build_locator() {
     };
     return std::array<std::size_t, 4>{column(a.x()), column(b.x()), row(a.y()), row(b.y())};
   };
+  const auto num = static_cast<std::uint32_t>(triangles_.size());
+  // Long thin triangles (an unrefined mesh of a many-sided region: a 256,000-gon gives slivers
+  // across it) each cover many cells, and the lists could grow quadratically, past memory and
+  // 32-bit offsets. The cells double in side until the lists hold at most 16 entries per
+  // triangle: well-shaped meshes keep their grid, slivers get coarser cells.
+  const auto entries = [&] {
+    std::uint64_t sum = 0;
+    for (std::uint32_t t = 0; t < num; ++t) {
+      const auto r = cell_range(t);
+      sum += static_cast<std::uint64_t>(r[1] - r[0] + 1) * (r[3] - r[2] + 1);
+    }
+    return sum;
+  };
+  while (entries() > 16 * static_cast<std::uint64_t>(num) && (grid_cols_ > 1 || grid_rows_ > 1)) {
+    cell_size_ *= 2;
+    size_grid();
+  }
   const std::size_t cells = grid_cols_ * grid_rows_;
   std::vector<std::uint32_t> count(cells + 1, 0);
-  const auto num = static_cast<std::uint32_t>(triangles_.size());
   for (std::uint32_t t = 0; t < num; ++t) {
     const auto r = cell_range(t);
     for (std::size_t row = r[2]; row <= r[3]; ++row) {

@@ -21,13 +21,9 @@ using tlmp::abstraction::Point;
 using tlmp::abstraction::Segment;
 using tlmp::abstraction::SegmentGrid;
 using tlmp::test::check_property;
+using tlmp::test::uniform;
 
 namespace {
-
-double uniform(double lo, double hi) {
-  const auto k = *rc::gen::resize(100, rc::gen::inRange(0, 1 << 20));
-  return lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(1 << 20);
-}
 
 bool scan_near(const std::vector<Segment>& segments, const Point& x, double r, SegmentGrid::Bound bound) {
   for (const Segment& s : segments) {

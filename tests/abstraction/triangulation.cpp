@@ -487,6 +487,35 @@ TEST_CASE("edge kinds on a boundary of many edges: every wall edge on the circle
   }
 }
 
+TEST_CASE("a region of 400 edges: labels, area and locate, with the slivers of its plain CDT") {
+  // The observation check probes every triangle against the region: with a scan of the ring
+  // per probe this was quadratic (a 32,000-gon took 74 s in Release). The unrefined CDT of a
+  // many-sided convex region is a fan of slivers across it, each covering many locator cells:
+  // at 256,000 edges the locator's lists outgrew 32-bit offsets (a crash) before it coarsened
+  // its cells for them. (400 edges here: the test's own oracles scan the ring.)
+  Polygon circle;
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2 * std::numbers::pi * i / 400;
+    circle.emplace_back(10 + 7 * std::cos(t), 10 + 7 * std::sin(t));
+  }
+  std::mt19937_64 rng(19);
+  MeshOptions refined;
+  refined.max_area = 8;
+  for (const MeshOptions& options : {MeshOptions{}, refined}) {
+    const Workspace w = room(rect(0, 0, 20, 20), {}, {region("a", circle)});
+    const Triangulation t = triangulate(w, options);
+    CHECK_FALSE(observation_violation(t, w));
+    check_area(w, t);
+    check_labels(w, t, rng);
+    check_locate(t, probe_points(w, t, rng));
+    double labelled = 0;
+    for (const Triangle& tri : t.triangles()) {
+      if (!t.label_sets()[tri.label].empty()) labelled += tri.area;
+    }
+    CHECK(labelled == Approx(400 * 49 * std::sin(2 * std::numbers::pi / 400) / 2).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("refinement respects max_area, max_edge and min_angle and keeps every constraint") {
   for (const auto& [world_name, w] : all_rooms()) {
     for (const auto& [mesh_name, options] : mesh_settings()) {

@@ -30,4 +30,11 @@ void check_property(const std::string& description, int min_cases, Testable&& te
   }
 }
 
+/// A double in [lo, hi] on a lattice of 2^20 steps, drawn by RapidCheck at a fixed size, so
+/// that it shrinks towards lo.
+inline double uniform(double lo, double hi) {
+  const auto k = *rc::gen::resize(100, rc::gen::inRange(0, 1 << 20));
+  return lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(1 << 20);
+}
+
 }  // namespace tlmp::test
