@@ -489,18 +489,22 @@ TEST_CASE("terminal controllers keep trajectories inside and halt them at the ce
     // The exact flow for 30 time constants: inside all along, at the centroid at the end.
     std::vector<Point> starts(v.begin(), v.end());
     for (int k = 0; k < 3; ++k) starts.push_back(random_point_in(v));
+    // Near the centroid the distances are at the rounding of the coordinates, which is that
+    // of |centroid| (up to 14 here), not of the triangle's size (down to about 10^-3): a saved
+    // case failed 5.6e-15 <= 4.7e-15 with a tolerance of 10^-12 × the size alone.
     constexpr int kSteps = 300;
+    const double rounding = 1e-12 * farthest + 16 * std::numeric_limits<double>::epsilon() * centroid.norm();
     const FlowStep step = flow_step(c.field, 30 / c.gain / kSteps);
     const Barycentric barycentric(v);
     for (const Point& x0 : starts) {
       Point x = x0;
       for (int k = 0; k < kSteps; ++k) {
         const Point next = step(x);
-        RC_ASSERT((next - centroid).norm() <= (x - centroid).norm() + 1e-12 * farthest);
+        RC_ASSERT((next - centroid).norm() <= (x - centroid).norm() + rounding);
         x = next;
         for (double lambda : barycentric(x)) RC_ASSERT(lambda >= -1e-9);
       }
-      RC_ASSERT((x - centroid).norm() <= 1e-9 * farthest);
+      RC_ASSERT((x - centroid).norm() <= 1e-9 * farthest + rounding);
     }
   });
 }
