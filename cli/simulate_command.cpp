@@ -51,6 +51,7 @@ struct SimulateArgs {
   std::string teleports = "0";
   std::uint64_t seed = 0;
   std::optional<double> sample_dt;
+  bool slow_down = false;
   std::string laps = "1";
   std::string cost = "hops";
   std::string max_replans;
@@ -148,6 +149,10 @@ Settings settings_of(const SimulateArgs& args) {
     s.execution.mode = hy::SupervisionMode::Sampled;
     s.execution.sample_dt = *args.sample_dt;
   }
+  if (args.slow_down && !args.sample_dt) {
+    throw UsageError("--slow-down applies to sampled supervision only: give --sample-dt too");
+  }
+  s.execution.slow_down = args.slow_down;
   return s;
 }
 
@@ -155,6 +160,7 @@ std::string supervision_text(const SimulateArgs& args) {
   if (!args.sample_dt) return "event-driven (every crossing)";
   std::ostringstream out;
   out << "sampled every " << *args.sample_dt << " s";
+  if (args.slow_down) out << ", slowing down after repeated misses";
   return out.str();
 }
 
@@ -176,6 +182,7 @@ json summary_json(const SimulateArgs& args, const Task& task, const Settings& s,
             {"from", {task.start.x(), task.start.y()}},
             {"mode", args.sample_dt ? "sampled" : "event-driven"},
             {"sample_dt", args.sample_dt ? json(*args.sample_dt) : json(nullptr)},
+            {"slow_down", args.slow_down},
             {"seed", args.seed},
             {"cost_model", args.cost},
             {"triangles", stats.triangles},
@@ -198,6 +205,7 @@ json summary_json(const SimulateArgs& args, const Task& task, const Settings& s,
   j["teleports_requested"] = s.adversary.teleports;
   j["divergences"] = r->divergences;
   j["missed_transitions"] = r->missed_transitions;
+  j["min_speed_factor"] = r->min_speed_factor;
   j["laps"] = r->laps_completed;
   j["laps_requested"] = s.execution.laps;
   j["halts"] = plan.halts;
@@ -309,6 +317,10 @@ void register_simulate_command(CLI::App& app, int& status) {
   command->add_option("--sample-dt", args->sample_dt,
                       "sampled supervision: the supervisor sees the position only every DT seconds "
                       "(default: event-driven, every crossing)");
+  command->add_flag("--slow-down", args->slow_down,
+                    "with --sample-dt: after two replans in a row from the same Büchi state, halve "
+                    "the robot's speed (down to 1/64) until one from another state, so that "
+                    "samples see it in small regions (not in the paper's Algorithm 3)");
   command->add_option("--laps", args->laps, "rounds of a recurrence plan's cycle before stopping")
       ->capture_default_str();
   command->add_option("--cost", args->cost,

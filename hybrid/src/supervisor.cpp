@@ -43,6 +43,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// after this multiple of the bound, plus kBoundSlack seconds.
 constexpr double kExitBoundFactor = 4;
 constexpr double kBoundSlack = 1;
+/// ExecutionOptions::slow_down halves the speed at most six times.
+constexpr double kMinSpeedFactor = 1.0 / 64;
 
 /// A start closer than this (barycentric units) to the exit edge is a U-turn of the plan: the
 /// robot entered by the edge it must leave by.
@@ -224,6 +226,9 @@ void validate(const ExecutionOptions& options) {
       (!(options.sample_dt > 0) || !std::isfinite(options.sample_dt))) {
     throw std::invalid_argument("ExecutionOptions: sample_dt must be a finite number > 0, got " +
                                 describe_time(options.sample_dt));
+  }
+  if (options.slow_down && options.mode != SupervisionMode::Sampled) {
+    throw std::invalid_argument("ExecutionOptions: slow_down applies to sampled supervision only");
   }
   if (options.laps == 0) throw std::invalid_argument("ExecutionOptions: laps must be >= 1");
   if (!(options.max_time > 0) || std::isnan(options.max_time)) {
@@ -571,6 +576,7 @@ class Execution {
                              " did not give a plan starting there");
     }
     result_.trajectory.replans.push_back({t_, q_, *best, reason});
+    if (options_.slow_down) adapt_speed(*best);
     cursor_.emplace(std::move(plan));
     at_lap_boundary_ = false;
     lap_start_.reset();
@@ -618,7 +624,29 @@ class Execution {
   }
 
   /// The controller of the current plan step, from the robot's position now.
+  /// ExecutionOptions::slow_down: half speed after a replan from the Büchi state of the replan
+  /// before it, full speed after one from another state.
+  void adapt_speed(au::StateId s) {
+    speed_ = last_replan_state_ == s ? std::max(speed_ / 2, kMinSpeedFactor) : 1.0;
+    last_replan_state_ = s;
+    result_.min_speed_factor = std::min(result_.min_speed_factor, speed_);
+  }
+
+  /// The step's controller, its field scaled by speed_ (slow_down): the same flow lines,
+  /// traversed 1 / speed_ times slower, so every time allowance is divided by speed_.
   void start_step() {
+    start_step_at_full_speed();
+    if (speed_ == 1) return;
+    active_.field.F *= speed_;
+    active_.field.g *= speed_;
+    active_.after.F *= speed_;
+    active_.after.g *= speed_;
+    active_.after_bound /= speed_;
+    if (active_.switch_at) active_.switch_at = t_ + (*active_.switch_at - t_) / speed_;
+    if (active_.bound_end != kInfinity) active_.bound_end = t_ + (active_.bound_end - t_) / speed_;
+  }
+
+  void start_step_at_full_speed() {
     resting_ = false;
     halted_ = false;
     const TriangleId q = cursor_->step().triangle;
@@ -788,6 +816,8 @@ class Execution {
   std::map<std::size_t, ExitController> exit_controllers_;
   std::map<std::size_t, TerminalController> terminal_controllers_;
   bool resting_ = false;
+  double speed_ = 1;  ///< the factor on the steps' fields (slow_down)
+  std::optional<au::StateId> last_replan_state_;
   bool halted_ = false;
   bool at_lap_boundary_ = false;
   std::optional<double> lap_start_;           // the last entry into cycle[0]

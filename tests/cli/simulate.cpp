@@ -133,6 +133,21 @@ TEST_CASE("simulate Example 1 with sampled supervision and teleports") {
                        Catch::Contains("class=\"marker\"") && Catch::EndsWith("</svg>\n"));
 }
 
+TEST_CASE("simulate --slow-down completes Example 1 sampled every 3 s, which loops without it") {
+  const std::string task = "F area1 & F area2 & F area3 & F area4";
+  const json plain = simulate_json({example1(), task, "--sample-dt", "3", "--max-replans", "100"}, 1);
+  CHECK(plain["accepted"] == false);
+  CHECK(plain["slow_down"] == false);
+  CHECK(plain["min_speed_factor"] == 1.0);
+  const json slowed = simulate_json({example1(), task, "--sample-dt", "3", "--slow-down"});
+  CHECK(slowed["accepted"] == true);
+  CHECK(slowed["observed_word_satisfies"] == true);
+  CHECK(slowed["slow_down"] == true);
+  CHECK(slowed["min_speed_factor"].get<double>() < 1);
+  CHECK(slowed["min_speed_factor"].get<double>() >= 1.0 / 64);
+  CHECK(slowed["missed_transitions"].get<std::size_t>() > 0);
+}
+
 TEST_CASE("simulate runs the laps of a recurrence plan") {
   const json j = simulate_json({room(), "G F a & G F b", "--laps", "3"});
   CHECK(j["accepted"] == true);
@@ -181,6 +196,7 @@ TEST_CASE("bad input exits 2 with tlmp: error") {
       {{"simulate", w, "G F X a"}, "has no next: X is not allowed"},
       {{"simulate", w, "F a", "--sample-dt", "0"}, "--sample-dt"},
       {{"simulate", w, "F a", "--sample-dt", "-1"}, "--sample-dt"},
+      {{"simulate", w, "F a", "--slow-down"}, "--slow-down applies to sampled supervision only"},
       {{"simulate", w, "F a", "--from", "4,2"}, "not in the free space"},  // inside the pillar
       {{"simulate", w, "F a", "--from", "4;2"}, "--from"},
       {{"simulate", w, "F a", "--teleports", "-1"}, "--teleports"},
@@ -203,5 +219,6 @@ TEST_CASE("help lists the options") {
   const Run r = tlmp({"simulate", "--help"});
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("--teleports") && Catch::Contains("--sample-dt") &&
-                        Catch::Contains("--laps") && Catch::Contains("--out") && Catch::Contains("--svg"));
+                        Catch::Contains("--laps") && Catch::Contains("--out") && Catch::Contains("--svg") &&
+                        Catch::Contains("--slow-down"));
 }

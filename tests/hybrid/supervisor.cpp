@@ -328,6 +328,41 @@ TEST_CASE("sampled supervision on Example 1 misses transitions and still complet
   }
 }
 
+TEST_CASE("slow_down completes Example 1 at sampling intervals where plain sampling loops") {
+  // Plain sampled supervision at 2.5-4 s misses a 1 × 1 area on every pass (docs/hybrid.md,
+  // "Limitation") and stops at max_replans; slowing down after repeated replans from one
+  // Büchi state lets a sample see the robot inside it.
+  for (const pl::CostModel cost : {pl::CostModel::Hops, pl::CostModel::Length}) {
+    const Task task(ab::load_world(kExample1), kCoverage, cost);
+    for (double dt : {2.5, 3.0, 4.0}) {
+      INFO((cost == pl::CostModel::Hops ? "hops" : "length") << ", sample_dt " << dt);
+      hy::ExecutionOptions options;
+      options.mode = hy::SupervisionMode::Sampled;
+      options.sample_dt = dt;
+      options.max_replans = 100;
+      const hy::ExecutionResult plain = hy::run_closed_loop(task.t, task.b, task.planner, task.x0, options);
+      CHECK_FALSE(plain.accepted);
+      CHECK(plain.stop_reason.find("max_replans") != std::string::npos);
+      CHECK(plain.min_speed_factor == 1);
+
+      options.slow_down = true;
+      const hy::ExecutionResult r = hy::run_closed_loop(task.t, task.b, task.planner, task.x0, options);
+      INFO(r.stop_reason);
+      CHECK(r.accepted);
+      CHECK(r.missed_transitions > 0);
+      CHECK(r.min_speed_factor < 1);
+      CHECK(r.min_speed_factor >= 1.0 / 64);
+      CHECK(r.trajectory.replans.size() == r.divergences);
+      for (const auto& replan : r.trajectory.replans) {
+        const double k = replan.t / dt;
+        CHECK(std::abs(k - std::round(k)) < 1e-9);
+      }
+      check_samples(r.trajectory, options.controllers.u_max);
+      CHECK(lo::evaluate(task.phi, r.observed_word));
+    }
+  }
+}
+
 TEST_CASE("sampled supervision with a short interval sees everything") {
   const Task task = room("F a & F b");
   hy::ExecutionOptions options;
@@ -483,6 +518,9 @@ TEST_CASE("bad options and bad adversary scripts are rejected with a message") {
     sampled.sample_dt = dt;
     CHECK_THAT(message_of(sampled, {}, task.x0), Catch::Contains("sample_dt"));
   }
+  hy::ExecutionOptions event_driven_slow_down;
+  event_driven_slow_down.slow_down = true;
+  CHECK_THAT(message_of(event_driven_slow_down, {}, task.x0), Catch::Contains("slow_down"));
   hy::ExecutionOptions zero_laps;
   zero_laps.laps = 0;
   CHECK_THAT(message_of(zero_laps, {}, task.x0), Catch::Contains("laps"));

@@ -97,6 +97,15 @@ struct ExecutionOptions {
   SimulatorOptions simulator;
   double max_time = 1e5;     ///< bound on simulated time: beyond it the run stops, not accepted
   std::size_t max_replans = 10'000;
+  /// Sampled mode only (not in the paper's Algorithm 3, so off by default). When a replan
+  /// continues from the same Büchi state as the replan before it (nothing of φ was seen done
+  /// in between), the following steps run at half the speed of the previous ones, down to
+  /// 1/64; a replan from another Büchi state restores full speed. Scaling a controller's field
+  /// by a factor in (0, 1] keeps its certificate: the same flow lines, so the same exit facet
+  /// and invariance, with the exit-time bound divided by the factor and |u| only smaller. A
+  /// slower robot stays longer in each triangle, so the samples see it in a small region
+  /// instead of crossing it unseen on every pass (docs/hybrid.md, "Limitation").
+  bool slow_down = false;
 };
 
 struct ExecutionResult {
@@ -110,6 +119,8 @@ struct ExecutionResult {
   /// not see — it sees at most one per sample instant, from its last seen triangle to T(x).
   std::size_t missed_transitions = 0;
   std::size_t laps_completed = 0;
+  /// The smallest speed factor ExecutionOptions::slow_down used (1: none).
+  double min_speed_factor = 1;
   std::vector<automata::StateId> final_buchi;  ///< the tracked Büchi states at the end
   /// The observed label word: the label set of each triangle the robot actually entered, in
   /// order (the start triangle first; crossings and teleports; in the sampled mode also those
