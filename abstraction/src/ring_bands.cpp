@@ -58,9 +58,8 @@ RingBands::RingBands(const Polygon& ring) : ring_(ring) {
   bands = std::max(1.0, std::floor(bands));
   scale_ = height > 0 ? bands / height : 0;
   count_ = static_cast<std::size_t>(bands);
-  const std::size_t count = count_;
 
-  std::vector<std::uint32_t> sizes(count + 1, 0);
+  std::vector<std::uint32_t> sizes(count_ + 1, 0);
   auto for_each_band = [&](std::size_t i, auto&& f) {
     const double ya = ring_[i].y();
     const double yb = ring_[(i + 1) % n].y();
@@ -70,7 +69,7 @@ RingBands::RingBands(const Polygon& ring) : ring_(ring) {
     for (std::size_t b = first; b <= last; ++b) f(b);
   };
   for (std::size_t i = 0; i < n; ++i) for_each_band(i, [&](std::size_t b) { ++sizes[b + 1]; });
-  for (std::size_t b = 0; b < count; ++b) sizes[b + 1] += sizes[b];
+  for (std::size_t b = 0; b < count_; ++b) sizes[b + 1] += sizes[b];
   offsets_ = sizes;
   edges_.resize(offsets_.back());
   for (std::size_t i = 0; i < n; ++i) {

@@ -177,7 +177,6 @@ enum class Side { Inside, Outside, Near };
 /// in the ring's size): the nearness test is a SegmentGrid of the ring and the containment
 /// test a RingBands, both giving a scan's exact answers.
 struct RegionShape {
-  Polygon ring;
   std::vector<CgalPoint> cgal_ring;
   Point lo, hi;
   double tolerance;
@@ -185,12 +184,11 @@ struct RegionShape {
   RingBands bands;
 
   RegionShape(const Polygon& polygon, double tolerance_)
-      : ring(polygon),
-        tolerance(tolerance_),
+      : tolerance(tolerance_),
         near_ring(ring_nearness(polygon, tolerance_)),
         bands(polygon) {
-    lo = hi = ring.front();
-    for (const Point& p : ring) {
+    lo = hi = polygon.front();
+    for (const Point& p : polygon) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
       cgal_ring.push_back(to_cgal(p));

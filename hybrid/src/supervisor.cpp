@@ -623,7 +623,6 @@ class Execution {
     return 2 * decades / c.gain + kBoundSlack;
   }
 
-  /// The controller of the current plan step, from the robot's position now.
   /// ExecutionOptions::slow_down: half speed after a replan from the Büchi state of the replan
   /// before it, full speed after one from another state.
   void adapt_speed(au::StateId s) {
@@ -646,6 +645,7 @@ class Execution {
     if (active_.bound_end != kInfinity) active_.bound_end = t_ + (active_.bound_end - t_) / speed_;
   }
 
+  /// The controller of the current plan step, from the robot's position now.
   void start_step_at_full_speed() {
     resting_ = false;
     halted_ = false;
