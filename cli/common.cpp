@@ -69,4 +69,17 @@ CLI::Validator at_least_one() {
       "N >= 1");
 }
 
+CLI::Validator whole_number_at_most(unsigned most) {
+  return CLI::Validator(
+      [most](std::string& text) -> std::string {
+        if (!text.empty() && text.size() <= 10 &&
+            text.find_first_not_of("0123456789") == std::string::npos &&
+            std::stoull(text) <= most) {
+          return {};
+        }
+        return "expected a whole number from 0 to " + std::to_string(most) + ", got '" + text + "'";
+      },
+      "0 <= N <= " + std::to_string(most));
+}
+
 }  // namespace tlmp::cli

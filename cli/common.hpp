@@ -43,6 +43,12 @@ logic::Formula read_specification(const std::string& formula);
 /// with a message a user can read (CLI::PositiveNumber prints the whole double range).
 CLI::Validator at_least_one();
 
+/// The most threads an option may ask for (--threads).
+inline constexpr unsigned kMaxThreads = 1024;
+
+/// CLI11 check for counts that may be 0 (--threads): a whole number from 0 to `most`.
+CLI::Validator whole_number_at_most(unsigned most);
+
 /// Prints one JSON value on stdout, as `--json` promises.
 void print_json(const nlohmann::json& value);
 

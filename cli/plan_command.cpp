@@ -43,6 +43,8 @@ struct PlanArgs {
   std::string cost = "hops";
   double beta = 1;
   std::size_t max_product_states = au::ProductOptions{}.max_states;
+  std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
+  unsigned threads = 0;
   std::optional<double> max_area, max_edge, min_angle;
   std::string svg;
   bool json = false;
@@ -299,6 +301,8 @@ int run_plan(const PlanArgs& args) {
   options.cost = cost;
   options.beta = args.beta;
   options.product.max_states = args.max_product_states;
+  options.max_cycle_work = args.max_cycle_work;
+  options.threads = args.threads;
   pl::Plan plan;
   try {
     const pl::Planner planner(*t, *b, *start, options);
@@ -344,6 +348,7 @@ void register_plan_command(CLI::App& app, int& status) {
                       "stop with an error beyond this many reachable product states")
       ->check(at_least_one())
       ->capture_default_str();
+  add_cycle_search_options(*command, args->max_cycle_work, args->threads);
   command->add_option("--max-area", args->max_area, "refine until no triangle is larger (overrides the world's mesh.max_area)");
   command->add_option("--max-edge", args->max_edge, "refine until no edge is longer (overrides mesh.max_edge)");
   command->add_option("--min-angle", args->min_angle, "minimum angle in degrees, at most 30 (overrides mesh.min_angle)");

@@ -43,4 +43,18 @@ planning::CostModel cost_model(const std::string& name) {
   throw UsageError("--cost '" + name + "': unknown cost model (use hops or length)");
 }
 
+void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads) {
+  command.add_option("--max-cycle-work", max_cycle_work,
+                     "stop with an error beyond this many edge relaxations in the searches for "
+                     "the accepting cycles (recurrence tasks: one search per accepting product "
+                     "state)")
+      ->check(at_least_one())
+      ->capture_default_str();
+  command.add_option("--threads", threads,
+                     "threads for the accepting-cycle searches (0: the machine's, when there is "
+                     "enough work); the plan is the same on any number")
+      ->check(whole_number_at_most(kMaxThreads))
+      ->capture_default_str();
+}
+
 }  // namespace tlmp::cli

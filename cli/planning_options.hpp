@@ -1,7 +1,10 @@
 #pragma once
-// Shared by `tlmp plan` and `tlmp simulate`: the --from point and the --cost model.
+// Shared by `tlmp plan` and `tlmp simulate`: the --from point, the --cost model and the cycle-search options.
 
+#include <cstddef>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/planning/plan.hpp"
@@ -16,5 +19,8 @@ std::string point_text(const abstraction::Point& x);
 
 /// "hops" or "length", else UsageError naming --cost.
 planning::CostModel cost_model(const std::string& name);
+
+/// --max-cycle-work N and --threads N: planning::PlanOptions::max_cycle_work and ::threads.
+void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads);
 
 }  // namespace tlmp::cli

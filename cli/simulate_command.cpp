@@ -55,6 +55,8 @@ struct SimulateArgs {
   std::string laps = "1";
   std::string cost = "hops";
   std::string max_replans;
+  std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
+  unsigned threads = 0;
   std::string svg;
   std::string out;
   bool json = false;
@@ -134,6 +136,8 @@ struct Settings {
 Settings settings_of(const SimulateArgs& args) {
   Settings s;
   s.plan.cost = cost_model(args.cost);
+  s.plan.max_cycle_work = args.max_cycle_work;
+  s.plan.threads = args.threads;
   s.adversary.teleports = count("--teleports", args.teleports, 0, kMaxTeleports);
   s.adversary.seed = args.seed;
   s.execution.laps = count("--laps", args.laps, 1, 1'000'000);
@@ -328,6 +332,7 @@ void register_simulate_command(CLI::App& app, int& status) {
       ->capture_default_str();
   command->add_option("--max-replans", args->max_replans,
                       "stop (not accepted) after this many replans (default 10000)");
+  add_cycle_search_options(*command, args->max_cycle_work, args->threads);
   command->add_option("--svg", args->svg,
                       "draw the world, its triangles and the trajectory to FILE, divergences circled");
   command->add_option("--out", args->out,

@@ -193,8 +193,10 @@ unsigned pair_shift(std::size_t system_states, std::size_t buchi_states) {
 
 /// emit's pair ids are popcounts: on x86-64 it is compiled twice, with the POPCNT instruction
 /// and without (for the rare CPUs that lack it; the loader picks one), since the baseline ISA
-/// makes std::popcount a library call that costs a fifth of the pass.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+/// makes std::popcount a library call that costs a fifth of the pass. Not under ThreadSanitizer:
+/// its instrumented ifunc resolver runs before the sanitizer's runtime and crashes at load.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(__SANITIZE_THREAD__)
 #define TLMP_POPCNT_CLONES __attribute__((target_clones("popcnt", "default")))
 #else
 #define TLMP_POPCNT_CLONES

@@ -1,16 +1,20 @@
 #include "tlmp/automata/product_search.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -245,6 +249,28 @@ class EdgeCosts {
 
 // ---- shortest cycles through one goal ----
 
+/// The edge relaxations the cycle searches may spend (SearchOptions::max_cycle_work), shared by
+/// the threads that run them. Only relaxations done are recorded, so whether the total exceeds
+/// the limit does not depend on how the searches were shared out.
+class WorkBudget {
+ public:
+  explicit WorkBudget(std::size_t limit) : limit_(limit) {}
+  std::size_t limit() const { return limit_; }
+  /// Records `work` more relaxations; false once the total exceeds the limit.
+  bool spend(std::size_t work) {
+    return spent_.fetch_add(work, std::memory_order_relaxed) + work <= limit_;
+  }
+
+ private:
+  const std::size_t limit_;
+  std::atomic<std::size_t> spent_{0};
+};
+
+/// A search records its relaxations in the shared budget in batches of this many, so that
+/// threads touch the shared counter rarely; the limit is overrun by less than a batch per
+/// thread before a search stops.
+constexpr std::size_t kWorkBatch = 4096;
+
 /// Per state, for the A* cycle searches: a lower bound on its distance to any cycle goal (the
 /// distance to the nearest one) and its SCC, side by side.
 struct GoalBound {
@@ -267,9 +293,9 @@ struct GoalBound {
 /// `G F a & G F b & G F c`). States the bound marks infinite cannot reach the target.
 class PathSearch {
  public:
-  PathSearch(const Product& a, const Sccs* sccs, const EdgeCosts& costs, std::size_t max_work,
+  PathSearch(const Product& a, const Sccs* sccs, const EdgeCosts& costs, WorkBudget& budget,
              const std::vector<GoalBound>* bounds = nullptr)
-      : a_(a), sccs_(sccs), costs_(costs), max_work_(max_work), bounds_(bounds) {}
+      : a_(a), sccs_(sccs), costs_(costs), budget_(budget), bounds_(bounds) {}
 
   /// The cost of a shortest path of at least one edge from `from` to `to` (+infinity when
   /// there is none).
@@ -283,8 +309,9 @@ class PathSearch {
     to_ = to;
     closing_ = kNone;
     visit(from, 0, kNone);
-    if (bounds_ != nullptr) return a_star();
-    return costs_.unit() ? breadth_first() : dijkstra();
+    const double cost = bounds_ != nullptr ? a_star() : costs_.unit() ? breadth_first() : dijkstra();
+    record_work();
+    return cost;
   }
 
   /// The cost of the shortest cycle through g (g must be on a cycle).
@@ -328,13 +355,18 @@ class PathSearch {
     parent_[v] = parent;
   }
 
-  /// One edge looked at, counted against max_cycle_work.
+  /// One edge looked at, counted against max_cycle_work (in the shared budget once per
+  /// kWorkBatch edges and at the end of each search).
   void count_work() {
-    if (++work_ > max_work_) {
+    if (++unrecorded_work_ == kWorkBatch) record_work();
+  }
+
+  void record_work() {
+    if (!budget_.spend(std::exchange(unrecorded_work_, 0))) {
       throw SearchLimit(
           "product search: the cycle searches exceeded SearchOptions::max_cycle_work = " +
-          str(max_work_) + " edge relaxations (at accepting state " + str(to_) +
-          "); raise the limit or simplify the specification");
+          str(budget_.limit()) + " edge relaxations (at accepting state " + str(to_) +
+          "); raise the limit (tlmp plan --max-cycle-work) or simplify the specification");
     }
   }
 
@@ -507,11 +539,11 @@ class PathSearch {
   const Product& a_;
   const Sccs* sccs_;
   const EdgeCosts& costs_;
-  std::size_t max_work_;
+  WorkBudget& budget_;
   const std::vector<GoalBound>* bounds_;
   std::uint32_t component_ = kNone;  ///< the target's SCC (A*)
   MonotoneBuckets buckets_;
-  std::size_t work_ = 0;
+  std::size_t unrecorded_work_ = 0;
   std::uint32_t from_ = kNone;
   std::uint32_t to_ = kNone;
   std::uint32_t closing_ = kNone;  ///< the last state of the path (its edge enters `to`)
@@ -941,6 +973,58 @@ bool bucket_queue_fits(const Product& a, const EdgeCosts& costs,
   return max_value + costs.max_edge_cost() * static_cast<double>(a.num_states()) < kMaxExactInteger;
 }
 
+/// Threads for the cycle searches: SearchOptions::threads, or when it is 0 the machine's, if
+/// the searches are many and the product large enough to pay for starting them.
+unsigned cycle_search_threads(const Product& a, std::size_t searches, const SearchOptions& options) {
+  if (searches < 2) return 1;
+  if (options.threads != 0) return static_cast<unsigned>(std::min<std::size_t>(options.threads, searches));
+  constexpr std::size_t kWorthSharing = std::size_t{1} << 22;  // goals × states
+  if (searches * a.num_states() < kWorthSharing) return 1;
+  return static_cast<unsigned>(
+      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, searches));
+}
+
+/// Each cycle goal's own cycle: its shortest cycle (PathSearch::cycle), its first step and its
+/// value β × cost. The searches are independent, so the threads take goals in turn from a
+/// shared counter, each with its own scratch arrays, and write only their goals' entries: a
+/// goal's search is the same whichever thread runs it, and so is the policy. The first error
+/// (SearchLimit when the shared budget is spent) stops the others and is rethrown.
+void find_goal_cycles(const Product& a, const Sccs& sccs, const EdgeCosts& costs,
+                      const std::vector<GoalBound>& bounds,
+                      const std::vector<std::uint32_t>& cycle_goals, const SearchOptions& options,
+                      Policy& policy) {
+  WorkBudget budget(options.max_cycle_work);
+  std::atomic<std::size_t> next_goal{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto worker = [&] {
+    try {
+      PathSearch cycles(a, &sccs, costs, budget, &bounds);
+      while (!failed.load(std::memory_order_relaxed)) {
+        const std::size_t i = next_goal.fetch_add(1, std::memory_order_relaxed);
+        if (i >= cycle_goals.size()) break;
+        const std::uint32_t g = cycle_goals[i];
+        policy.own_cycle_cost[g] = cycles.cycle(g);
+        policy.next[g] = cycles.first_step();
+        policy.cost[g] = options.beta * policy.own_cycle_cost[g];
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  const unsigned threads = cycle_search_threads(a, cycle_goals.size(), options);
+  {
+    std::vector<std::jthread> helpers;
+    helpers.reserve(threads - 1);
+    for (unsigned t = 1; t < threads; ++t) helpers.emplace_back(worker);
+    worker();
+  }  // the helpers join here
+  if (error) std::rethrow_exception(error);
+}
+
 /// feedback_policy on checked input; `sccs` is null only when no accepting state lacks the
 /// stutter loop, so that there are no cycle goals to find.
 Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
@@ -971,12 +1055,7 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
   }
   if (!cycle_goals.empty()) {
     const std::vector<GoalBound> bounds = goal_bounds(a, *sccs, predecessors(), costs, cycle_goals);
-    PathSearch cycles(a, sccs, costs, options.max_cycle_work, &bounds);
-    for (std::uint32_t g : cycle_goals) {
-      policy.own_cycle_cost[g] = cycles.cycle(g);
-      policy.next[g] = cycles.first_step();
-      policy.cost[g] = options.beta * policy.own_cycle_cost[g];
-    }
+    find_goal_cycles(a, *sccs, costs, bounds, cycle_goals, options, policy);
   }
 
   const std::vector<std::uint32_t> goals = goals_by_value(a, policy);
@@ -1080,7 +1159,8 @@ std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d
     lasso.cycle = {p};
     lasso.cycle_cost = costs.edge(p, first);
     if (first != p) {
-      PathSearch search(a, nullptr, costs, options.max_cycle_work);
+      WorkBudget budget(options.max_cycle_work);
+      PathSearch search(a, nullptr, costs, budget);
       const double back = search.run(first, p);
       if (back == kInfinity) {
         throw std::logic_error("best_lasso: the cycle of goal " + str(p) + " does not return");

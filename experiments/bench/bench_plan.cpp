@@ -5,7 +5,7 @@
 //   - 10^6 triangles × the 16-state coverage automaton under 10 s and 2 GB.
 //
 //   bench_plan [--quick] [--max-triangles N] [--tasks LIST] [--worlds LIST] [--no-length]
-//              [--timeout S] [--csv FILE] [--allocator thp|default]
+//              [--timeout S] [--csv FILE] [--allocator thp|default] [--threads N]
 //
 // With --csv, also one CSV row per case for experiments/run-all and plot.
 //
@@ -39,6 +39,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -72,6 +73,8 @@ constexpr std::string_view kUsage = R"(usage: bench_plan [options]
   --csv FILE         also write one CSV row per case: world,size,triangles,task,cost,
                      buchi_states,product_states,product_edges,seconds_product,
                      seconds_search,seconds_total,peak_mb,status,seconds_first
+  --threads N        threads for the cycle searches of recurrence tasks (SearchOptions::threads;
+                     default 0: the machine's cores when there is enough work)
   --allocator A      thp (default): the cases run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
                      so that malloc backs large arrays with transparent huge pages;
                      default: glibc's default allocator (every run first-touches 4 KiB pages)
@@ -313,7 +316,7 @@ struct PipelineRun {
 /// The planning pipeline by its parts: D' (planning_system), the product, then the search —
 /// Tarjan's SCCs, the feedback policy and the optimal lasso.
 PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const ab::Point& x0, pl::CostModel cost,
-                         Measured* first) {
+                         unsigned threads, Measured* first) {
   const auto start = std::chrono::steady_clock::now();
   const au::LetteredSystem d = pl::planning_system(t, b, x0, cost);
   const double system_s = seconds_since(start);
@@ -326,7 +329,8 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
     first->product_bytes = a.memory_bytes();
   }
   const auto search_start = std::chrono::steady_clock::now();
-  const au::SearchOptions options;
+  au::SearchOptions options;
+  options.threads = threads;
   std::optional<au::Policy> policy;
   try {
     // As the Planner does: Tarjan only when some accepting state does not halt.
@@ -349,7 +353,7 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
   return {system_s, product_s, search_s};
 }
 
-Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::CostModel cost) {
+Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::CostModel cost, unsigned threads) {
   ab::Point x0 = ab::Point::Zero();
   const ab::Triangulation t = world == WorldKind::Grid ? grid_world(parameter, x0) : random_world(static_cast<double>(parameter), x0);
   // The tasks assume x0 lies in no region (G !c would be violated at once, F a met at once).
@@ -362,7 +366,7 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   Measured m;
   m.triangles = t.num_triangles();
   m.buchi_states = b.num_states();
-  const PipelineRun first = run_pipeline(t, b, x0, cost, &m);
+  const PipelineRun first = run_pipeline(t, b, x0, cost, threads, &m);
   if (!m.search_limit.empty()) {
     m.system_s = first.system_s;
     m.product_s = first.product_s;
@@ -376,7 +380,7 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   std::vector<PipelineRun> runs;
   const double first_total = first.system_s + first.product_s + first.search_s;
   for (double spent = 0; repeat_again(first_total, runs.size(), spent);) {
-    runs.push_back(run_pipeline(t, b, x0, cost, nullptr));
+    runs.push_back(run_pipeline(t, b, x0, cost, threads, nullptr));
     spent += runs.back().system_s + runs.back().product_s + runs.back().search_s;
   }
   if (runs.empty()) runs.push_back(first);
@@ -393,6 +397,7 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   // The same work through the public entry point, end to end, as a user of the API sees it.
   pl::PlanOptions options;
   options.cost = cost;
+  options.threads = threads;
   std::vector<double> planner_runs;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -429,8 +434,8 @@ std::optional<Measured> deserialise(const std::string& text) {
 }
 
 int child_main(const std::vector<std::string>& args) {
-  // --child FD WORLD PARAMETER TASK COST TIMEOUT
-  if (args.size() != 7) {
+  // --child FD WORLD PARAMETER TASK COST TIMEOUT THREADS
+  if (args.size() != 8) {
     std::fprintf(stderr, "bench_plan: bad --child arguments\n");
     return 2;
   }
@@ -442,7 +447,8 @@ int child_main(const std::vector<std::string>& args) {
     const auto task = std::find_if(kTasks.begin(), kTasks.end(), [&](const Task& t) { return t.name == args[4]; });
     if (task == kTasks.end()) throw std::invalid_argument("unknown task " + args[4]);
     const pl::CostModel cost = args[5] == "hops" ? pl::CostModel::Hops : pl::CostModel::Length;
-    const std::string line = serialise(measure(world, parameter, *task, cost));
+    const auto threads = static_cast<unsigned>(std::strtoul(args[7].c_str(), nullptr, 10));
+    const std::string line = serialise(measure(world, parameter, *task, cost, threads));
     if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) return 1;
     return 0;
   } catch (const std::exception& e) {
@@ -464,7 +470,7 @@ struct Outcome {
 /// Runs one case in a fresh process (fork, then exec of this program with --child) and reads
 /// its line back through a pipe; the child's peak resident set comes from wait4.
 Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost, unsigned timeout,
-                     bool huge_pages) {
+                     bool huge_pages, unsigned threads) {
   Outcome outcome;
   int fd[2];
   if (pipe(fd) != 0) {
@@ -476,9 +482,9 @@ Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost
   if (child == 0) {
     close(fd[0]);
     const std::string fd_text = std::to_string(fd[1]), parameter = std::to_string(size.parameter),
-                      timeout_text = std::to_string(timeout);
+                      timeout_text = std::to_string(timeout), threads_text = std::to_string(threads);
     const char* argv[] = {"bench_plan", "--child", fd_text.c_str(), world_name(size.world), parameter.c_str(),
-                          task.name.data(), cost_name(cost), timeout_text.c_str(), nullptr};
+                          task.name.data(), cost_name(cost), timeout_text.c_str(), threads_text.c_str(), nullptr};
     if (huge_pages) {
       const char* tunables = std::getenv("GLIBC_TUNABLES");
       std::string value(kThpTunable);
@@ -521,6 +527,7 @@ struct Settings {
   unsigned timeout = 600;
   std::optional<std::string> csv;
   bool huge_pages = true;  ///< --allocator thp
+  unsigned threads = 0;    ///< --threads: SearchOptions::threads of the cycle searches
 };
 
 std::vector<std::string> split(std::string_view list) {
@@ -567,6 +574,13 @@ Settings parse_settings(const std::vector<std::string>& args) {
       s.csv = value();
     } else if (flag == "--timeout") {
       s.timeout = static_cast<unsigned>(parse_positive(flag, value()));
+    } else if (flag == "--threads") {
+      const std::string& text = value();
+      unsigned threads = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), threads);
+      if (error != std::errc() || end != text.data() + text.size() || threads > 1024)
+        usage_error("--threads: expected a whole number from 0 to 1024, not '" + text + "'");
+      s.threads = threads;
     } else if (flag == "--allocator") {
       const std::string& name = value();
       if (name == "thp") s.huge_pages = true;
@@ -592,6 +606,15 @@ Settings parse_settings(const std::vector<std::string>& args) {
   if (s.tasks.empty())
     for (const Task& t : kTasks) s.tasks.push_back(&t);
   return s;
+}
+
+/// The header's words for --threads.
+std::string threads_label(unsigned threads) {
+  if (threads == 0) {
+    return "SearchOptions::threads = 0 (this machine: " + std::to_string(std::thread::hardware_concurrency()) +
+           " hardware threads, used when goals × states > 2^22)";
+  }
+  return std::to_string(threads) + (threads == 1 ? " thread" : " threads");
 }
 
 std::string world_label(const WorldSize& size) {
@@ -759,9 +782,10 @@ int main(int argc, char** argv) {
   std::printf("bench_plan: times are medians over `runs` runs after the first (5-31 runs, about 0.3 s, when "
               "the first takes under 1 s; else the first run only); first = product + search of the first run "
               "alone; Mstates/s = product states / total; peak = ru_maxrss of the case's own process; "
-              "allocator: %s.\n",
+              "allocator: %s; cycle searches: %s.\n",
               settings.huge_pages ? "glibc with transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)"
-                                  : "glibc's default");
+                                  : "glibc's default",
+              threads_label(settings.threads).c_str());
   std::map<Key, Outcome> results;
   for (const Task* task : settings.tasks) {
     print_table_header(*task);
@@ -772,7 +796,7 @@ int main(int argc, char** argv) {
         if (size.nominal > settings.max_triangles) continue;
         for (const pl::CostModel cost : {pl::CostModel::Hops, pl::CostModel::Length}) {
           if (cost == pl::CostModel::Length && (!settings.length || size.nominal > kLengthUpTo)) continue;
-          Outcome outcome = run_isolated(size, *task, cost, settings.timeout, settings.huge_pages);
+          Outcome outcome = run_isolated(size, *task, cost, settings.timeout, settings.huge_pages, settings.threads);
           print_row(size, cost, outcome);
           if (csv) {
             try {

@@ -38,6 +38,7 @@ au::SearchOptions search_options(const PlanOptions& options) {
   au::SearchOptions search;
   search.beta = options.beta;
   search.max_cycle_work = options.max_cycle_work;
+  search.threads = options.threads;
   return search;
 }
 

@@ -1071,3 +1071,69 @@ TEST_CASE("the hops search walks a built product backwards without reversing it"
   CHECK(compared == 400);
   CHECK(with_cycles > 40);
 }
+
+TEST_CASE("the policy is the same on any number of threads", "[product_search]") {
+  // The cycle searches are shared out among SearchOptions::threads threads; each goal's search
+  // is independent, so values, own cycles and every tie must be those of one thread — with unit
+  // costs (A* on buckets) and with real costs (A* on a heap).
+  int compared = 0;
+  int many_cycle_goals = 0;
+  const std::vector<std::string> recurrences = {
+      "G F a & G F b", "G F (a & !b) & G F b", "G (a -> F b) & G F a", "G F a & F G !b",
+      "G F !a & G F (a & b)"};
+  check_property("threads 1 = threads 2, 3, 8", 150, [&] {
+    const Lts lts = random_lts(60, true, 1);
+    const auto f = tlmp::logic::parse_formula_or_throw(
+        recurrences[uniform<std::size_t>(0, recurrences.size())]);
+    const auto b = tlmp::automata::translate(f);
+    LetteredSystem d = tlmp::automata::lettered_system(lts, b);
+    if (uniform(0, 2) == 0) {
+      for (std::size_t e = 0; e < d.graph.num_edges(); ++e) {
+        d.edge_cost.push_back(uniform(1, 10000) / 1000.0);
+      }
+    }
+    const Product a = build_product(d, b);
+    const Sccs sccs = tlmp::automata::strongly_connected_components(a.graph);
+    SearchOptions options;
+    options.beta = static_cast<double>(uniform(0, 3));
+    options.threads = 1;
+    const Policy one = feedback_policy(a, d, sccs, options);
+    for (const unsigned threads : {2u, 3u, 8u}) {
+      options.threads = threads;
+      const Policy shared = feedback_policy(a, d, sccs, options);
+      RC_ASSERT(shared.cost == one.cost);
+      RC_ASSERT(shared.next == one.next);
+      RC_ASSERT(shared.own_cycle_cost == one.own_cycle_cost);
+    }
+    ++compared;
+    std::size_t cycle_goals = 0;
+    for (std::uint32_t p = 0; p < a.num_states(); ++p) {
+      cycle_goals += a.accepting[p] && !a.halting[p] && a.system[p] != kStart &&
+                     !sccs.trivial[sccs.component[p]];
+    }
+    if (cycle_goals >= 4) ++many_cycle_goals;
+  });
+  CHECK(compared == 150);
+  CHECK(many_cycle_goals > 30);
+}
+
+TEST_CASE("the cycle searches' work limit does not depend on the threads", "[product_search]") {
+  // The ring of "stop at max_cycle_work": 100 searches of 100 relaxations each, 10^4 in all.
+  const std::uint32_t n = 100;
+  std::vector<std::vector<std::uint32_t>> out(n);
+  for (std::uint32_t p = 0; p < n; ++p) out[p] = {(p + 1) % n};
+  Plain x = plain(out, std::vector<bool>(n, true), std::vector<bool>(n, false), {0});
+  for (const unsigned threads : {1u, 2u, 4u}) {
+    CAPTURE(threads);
+    SearchOptions options;
+    options.threads = threads;
+    options.max_cycle_work = n * n - 1;
+    CHECK_THROWS_AS(feedback_policy(x.a, x.d, x.sccs, options), SearchLimit);
+    options.max_cycle_work = n * n;
+    const Policy policy = feedback_policy(x.a, x.d, x.sccs, options);
+    for (std::uint32_t p = 0; p < n; ++p) {
+      CHECK(policy.own_cycle_cost[p] == n);
+      CHECK(policy.next[p] == (p + 1) % n);
+    }
+  }
+}

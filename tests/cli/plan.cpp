@@ -228,6 +228,11 @@ TEST_CASE("bad input exits 2 with tlmp: error naming the problem") {
       {{"plan", write_file("noinit.json", kNoInitial).string(), "F a"}, "--from"},
       {{"plan", world, "F area1 & F area2", "--max-product-states", "5"}, "more than 5 reachable"},
       {{"plan", world, "F area1", "--max-area", "-1"}, "max_area"},
+      {{"plan", world, "G F area1 & G F area2", "--max-cycle-work", "5"},
+       "max_cycle_work = 5 edge relaxations"},
+      {{"plan", world, "F area1", "--max-cycle-work", "0"}, "--max-cycle-work"},
+      {{"plan", world, "F area1", "--threads", "-1"}, "--threads"},
+      {{"plan", world, "F area1", "--threads", "2000"}, "from 0 to 1024"},
   };
   for (const Case& c : cases) {
     const Run r = tlmp(c.args);
@@ -245,4 +250,20 @@ TEST_CASE("a proposition that is no region is a warning") {
   const Run r = tlmp({"plan", "--json", room(), "F area1 | F nowhere"});
   CHECK(r.status == 0);
   CHECK_THAT(r.err, Catch::StartsWith("tlmp: warning: ") && Catch::Contains("nowhere"));
+}
+
+TEST_CASE("the accepting-cycle searches give the same plan on any number of threads") {
+  const std::string world = room();
+  std::string one;
+  for (const std::string threads : {"1", "2", "0"}) {
+    const Run r = tlmp({"plan", "--json", world, "G F area1 & G F area2", "--threads", threads});
+    INFO(threads << ": " << r.err);
+    REQUIRE(r.status == 0);
+    auto plan = json::parse(r.out);
+    plan.erase("seconds");
+    if (one.empty()) one = plan.dump();
+    CHECK(plan.dump() == one);
+  }
+  const Run help = tlmp({"plan", "--help"});
+  CHECK_THAT(help.out, Catch::Contains("--max-cycle-work") && Catch::Contains("--threads"));
 }

@@ -205,6 +205,9 @@ TEST_CASE("bad input exits 2 with tlmp: error") {
       {{"simulate", w, "F a", "--cost", "fuel"}, "--cost"},
       {{"simulate", w, "F a", "--out", "/nonexistent-dir/x/traj.json"}, "traj.json"},
       {{"simulate", w, "F a", "--svg", "/nonexistent-dir/x/run.svg"}, "run.svg"},
+      {{"simulate", w, "F a", "--max-cycle-work", "0"}, "--max-cycle-work"},
+      {{"simulate", w, "G F a & G F b", "--max-cycle-work", "5"}, "max_cycle_work = 5 edge"},
+      {{"simulate", w, "F a", "--threads", "x"}, "--threads"},
   };
   for (const Case& c : cases) {
     const Run r = tlmp(c.args);
@@ -220,5 +223,6 @@ TEST_CASE("help lists the options") {
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("--teleports") && Catch::Contains("--sample-dt") &&
                         Catch::Contains("--laps") && Catch::Contains("--out") && Catch::Contains("--svg") &&
-                        Catch::Contains("--slow-down"));
+                        Catch::Contains("--slow-down") && Catch::Contains("--max-cycle-work") &&
+                        Catch::Contains("--threads"));
 }

@@ -27,8 +27,14 @@ struct SearchOptions {
   /// Weight of the cycle cost (β ≥ 0; P_MAS_TG's and LOMAP's prefix + β × suffix).
   double beta = 1;
   /// Limit on the edge relaxations spent computing cycle costs (one search per accepting
-  /// state on a cycle); beyond it the search throws SearchLimit with a clear message.
+  /// state on a cycle), summed over all threads; beyond it the search throws SearchLimit with a
+  /// clear message. Whether it is exceeded does not depend on `threads`.
   std::size_t max_cycle_work = 2'000'000'000;
+  /// Threads for the cycle searches (one per accepting state on a cycle, independent of each
+  /// other): 0 picks std::thread::hardware_concurrency() when there is enough work to share,
+  /// else 1; k ≥ 1 uses k threads whenever there are at least two searches. The policy is
+  /// the same on any number of threads.
+  unsigned threads = 0;
 };
 
 class SearchLimit : public std::runtime_error {
@@ -67,7 +73,8 @@ struct Policy {
 };
 
 /// The policy: cycle costs of the goals (per accepting state, a shortest cycle back to it
-/// inside its SCC, found by A* with the distance to the nearest such state as the bound), then
+/// inside its SCC, found by A* with the distance to the nearest such state as the bound; on
+/// SearchOptions::threads threads), then
 /// one multi-source
 /// backward Dijkstra from the goals (breadth-first, level by level, for unit costs with
 /// integral goal values: the hops model). Deterministic: ties are broken by the smaller state

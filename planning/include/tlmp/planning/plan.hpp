@@ -34,6 +34,9 @@ struct PlanOptions {
   double beta = 1;  ///< weight of the cycle cost: prefix + β × cycle
   automata::ProductOptions product;
   std::size_t max_cycle_work = automata::SearchOptions{}.max_cycle_work;
+  /// Threads for the product search's cycle searches (automata::SearchOptions::threads; 0:
+  /// the machine's when there is enough work). The plan is the same on any number.
+  unsigned threads = 0;
 };
 
 /// One step of a plan: in `triangle`, the automaton in `buchi` after reading its label.
