@@ -978,7 +978,7 @@ bool bucket_queue_fits(const Product& a, const EdgeCosts& costs,
 unsigned cycle_search_threads(const Product& a, std::size_t searches, const SearchOptions& options) {
   if (searches < 2) return 1;
   if (options.threads != 0) return static_cast<unsigned>(std::min<std::size_t>(options.threads, searches));
-  constexpr std::size_t kWorthSharing = std::size_t{1} << 22;  // goals × states
+  constexpr std::size_t kWorthSharing = std::size_t{1} << 20;  // goals × states
   if (searches * a.num_states() < kWorthSharing) return 1;
   return static_cast<unsigned>(
       std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, searches));

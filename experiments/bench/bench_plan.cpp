@@ -612,7 +612,7 @@ Settings parse_settings(const std::vector<std::string>& args) {
 std::string threads_label(unsigned threads) {
   if (threads == 0) {
     return "SearchOptions::threads = 0 (this machine: " + std::to_string(std::thread::hardware_concurrency()) +
-           " hardware threads, used when goals × states > 2^22)";
+           " hardware threads, used when goals × states > 2^20)";
   }
   return std::to_string(threads) + (threads == 1 ? " thread" : " threads");
 }
