@@ -1,5 +1,6 @@
 #pragma once
-// Shared by `tlmp plan` and `tlmp simulate`: the --from point, the --cost model and the cycle-search options.
+// Shared by `tlmp plan` and `tlmp simulate`: the --from point, the --cost model and the
+// options of the accepting-cycle searches.
 
 #include <cstddef>
 #include <string>

@@ -973,15 +973,17 @@ bool bucket_queue_fits(const Product& a, const EdgeCosts& costs,
   return max_value + costs.max_edge_cost() * static_cast<double>(a.num_states()) < kMaxExactInteger;
 }
 
-/// Threads for the cycle searches: SearchOptions::threads, or when it is 0 the machine's, if
-/// the searches are many and the product large enough to pay for starting them.
+/// Threads for the cycle searches: SearchOptions::threads, or when it is 0 the machine's (at
+/// most kMaxAutomaticThreads: each thread holds 12 bytes of scratch per product state), if the
+/// searches are many and the product large enough to pay for starting them.
 unsigned cycle_search_threads(const Product& a, std::size_t searches, const SearchOptions& options) {
   if (searches < 2) return 1;
   if (options.threads != 0) return static_cast<unsigned>(std::min<std::size_t>(options.threads, searches));
   constexpr std::size_t kWorthSharing = std::size_t{1} << 20;  // goals × states
+  constexpr std::size_t kMaxAutomaticThreads = 8;
   if (searches * a.num_states() < kWorthSharing) return 1;
-  return static_cast<unsigned>(
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, searches));
+  return static_cast<unsigned>(std::clamp<std::size_t>(
+      std::thread::hardware_concurrency(), 1, std::min(searches, kMaxAutomaticThreads)));
 }
 
 /// Each cycle goal's own cycle: its shortest cycle (PathSearch::cycle), its first step and its

@@ -31,9 +31,10 @@ struct SearchOptions {
   /// clear message. Whether it is exceeded does not depend on `threads`.
   std::size_t max_cycle_work = 2'000'000'000;
   /// Threads for the cycle searches (one per accepting state on a cycle, independent of each
-  /// other): 0 picks std::thread::hardware_concurrency() when there is enough work to share,
-  /// else 1; k ≥ 1 uses k threads whenever there are at least two searches. The policy is
-  /// the same on any number of threads.
+  /// other): 0 picks std::thread::hardware_concurrency(), at most 8, when there is enough work
+  /// to share, else 1; k ≥ 1 uses k threads whenever there are at least two searches. Each
+  /// thread holds 12 bytes of scratch per product state. The policy is the same on any number
+  /// of threads.
   unsigned threads = 0;
 };
 
