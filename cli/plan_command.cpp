@@ -152,6 +152,7 @@ json plan_json(const pl::Plan& plan, const PlanArgs& args, const std::string& fo
             {"full_product_states", s.full_product_states},
             {"memory_bytes", s.memory_bytes},
             {"sccs", s.sccs ? json(*s.sccs) : json(nullptr)},
+            {"cycle_work", s.cycle_work},
             {"satisfiable", plan.satisfiable},
             {"halts", plan.halts},
             {"prefix", steps_json(plan.prefix)},

@@ -260,6 +260,8 @@ class WorkBudget {
   bool spend(std::size_t work) {
     return spent_.fetch_add(work, std::memory_order_relaxed) + work <= limit_;
   }
+  /// The relaxations recorded so far.
+  std::size_t spent() const { return spent_.load(std::memory_order_relaxed); }
 
  private:
   const std::size_t limit_;
@@ -1025,6 +1027,7 @@ void find_goal_cycles(const Product& a, const Sccs& sccs, const EdgeCosts& costs
     worker();
   }  // the helpers join here
   if (error) std::rethrow_exception(error);
+  policy.cycle_work = budget.spent();
 }
 
 /// feedback_policy on checked input; `sccs` is null only when no accepting state lacks the

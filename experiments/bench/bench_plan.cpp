@@ -72,7 +72,8 @@ constexpr std::string_view kUsage = R"(usage: bench_plan [options]
   --timeout S        seconds allowed per case (default 600)
   --csv FILE         also write one CSV row per case: world,size,triangles,task,cost,
                      buchi_states,product_states,product_edges,seconds_product,
-                     seconds_search,seconds_total,peak_mb,status,seconds_first
+                     seconds_search,seconds_total,peak_mb,status,seconds_first,
+                     cycle_work
   --threads N        threads for the cycle searches of recurrence tasks (SearchOptions::threads;
                      default 0: the machine's cores when there is enough work)
   --allocator A      thp (default): the cases run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
@@ -286,6 +287,7 @@ struct Measured {
   bool lasso_ok = false;  ///< is_accepting_product_lasso holds and the Planner's cost agrees
   double cost = 0;
   std::size_t runs = 0;
+  std::size_t cycle_work = 0;  ///< automata::Policy::cycle_work (the same in every run)
   /// Set when the search stopped at a limit (automata::SearchLimit): the product figures and
   /// its time are measured, the search's are not.
   std::string search_limit;
@@ -346,6 +348,7 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
   const std::optional<au::ProductLasso> lasso = au::best_lasso(a, d, *policy, options);
   const double search_s = seconds_since(search_start);
   if (first != nullptr) {
+    first->cycle_work = policy->cycle_work;
     first->satisfiable = lasso.has_value();
     first->cost = lasso ? lasso->cost : std::numeric_limits<double>::infinity();
     first->lasso_ok = !lasso || au::is_accepting_product_lasso(a, *lasso);
@@ -419,7 +422,7 @@ std::string serialise(const Measured& m) {
   out << m.triangles << ' ' << m.buchi_states << ' ' << m.product_states << ' ' << m.product_edges << ' '
       << m.product_bytes << ' ' << m.system_s << ' ' << m.product_s << ' ' << m.search_s << ' ' << m.planner_s << ' '
       << m.satisfiable << ' ' << m.lasso_ok << ' ' << (m.satisfiable ? m.cost : -1.0) << ' ' << m.runs << ' '
-      << m.first_s << ' ' << m.search_limit << '\n';
+      << m.first_s << ' ' << m.cycle_work << ' ' << m.search_limit << '\n';
   return out.str();
 }
 
@@ -427,7 +430,7 @@ std::optional<Measured> deserialise(const std::string& text) {
   std::istringstream in(text);
   Measured m;
   in >> m.triangles >> m.buchi_states >> m.product_states >> m.product_edges >> m.product_bytes >> m.system_s >>
-      m.product_s >> m.search_s >> m.planner_s >> m.satisfiable >> m.lasso_ok >> m.cost >> m.runs >> m.first_s;
+      m.product_s >> m.search_s >> m.planner_s >> m.satisfiable >> m.lasso_ok >> m.cost >> m.runs >> m.first_s >> m.cycle_work;
   if (!in) return std::nullopt;
   std::getline(in >> std::ws, m.search_limit);
   return m;
@@ -712,7 +715,8 @@ void write_csv_row(CsvFile& csv, const WorldSize& size, const Task& task, pl::Co
                          count(&Measured::buchi_states), count(&Measured::product_states),
                          count(&Measured::product_edges), m != nullptr ? csv_number(m->product_s) : "",
                          searched ? csv_number(m->search_s) : "", searched ? csv_number(m->total()) : "",
-                         csv_number(o.peak_mib), csv_status(o), searched ? csv_number(m->first_s) : ""});
+                         csv_number(o.peak_mib), csv_status(o), searched ? csv_number(m->first_s) : "",
+                         searched ? count(&Measured::cycle_work) : ""});
   csv.row(row);
 }
 
@@ -773,7 +777,7 @@ int main(int argc, char** argv) {
     csv = tlmp::bench::open_csv(settings.csv, {"world", "size", "triangles", "task", "cost", "buchi_states",
                                                "product_states", "product_edges", "seconds_product",
                                                "seconds_search", "seconds_total", "peak_mb", "status",
-                                               "seconds_first"});
+                                               "seconds_first", "cycle_work"});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_plan: error: %s\n", e.what());
     return 2;

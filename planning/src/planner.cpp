@@ -129,6 +129,7 @@ PlanStats stats_of(const ab::Triangulation& t, const au::Buchi& b, const Search&
   if (s.sccs) stats.sccs = s.sccs->count;
   stats.full_product_states = t.num_triangles() * b.num_states() + b.initial_states().size();
   stats.memory_bytes = s.product.memory_bytes() + policy_bytes(s.policy);
+  stats.cycle_work = s.policy.cycle_work;
   stats.seconds_product = s.seconds_product;
   stats.seconds_search = s.seconds_search;
   return stats;

@@ -1104,6 +1104,7 @@ TEST_CASE("the policy is the same on any number of threads", "[product_search]")
       RC_ASSERT(shared.cost == one.cost);
       RC_ASSERT(shared.next == one.next);
       RC_ASSERT(shared.own_cycle_cost == one.own_cycle_cost);
+      RC_ASSERT(shared.cycle_work == one.cycle_work);
     }
     ++compared;
     std::size_t cycle_goals = 0;
@@ -1111,6 +1112,7 @@ TEST_CASE("the policy is the same on any number of threads", "[product_search]")
       cycle_goals += a.accepting[p] && !a.halting[p] && a.system[p] != kStart &&
                      !sccs.trivial[sccs.component[p]];
     }
+    RC_ASSERT((one.cycle_work > 0) == (cycle_goals > 0));
     if (cycle_goals >= 4) ++many_cycle_goals;
   });
   CHECK(compared == 150);
@@ -1131,6 +1133,7 @@ TEST_CASE("the cycle searches' work limit does not depend on the threads", "[pro
     CHECK_THROWS_AS(feedback_policy(x.a, x.d, x.sccs, options), SearchLimit);
     options.max_cycle_work = n * n;
     const Policy policy = feedback_policy(x.a, x.d, x.sccs, options);
+    CHECK(policy.cycle_work == n * n);
     for (std::uint32_t p = 0; p < n; ++p) {
       CHECK(policy.own_cycle_cost[p] == n);
       CHECK(policy.next[p] == (p + 1) % n);

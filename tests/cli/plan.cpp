@@ -70,7 +70,8 @@ void check_steps(const json& steps) {
 TEST_CASE("JSON output: sizes, the plan and its costs") {
   const json j = plan_json({room(), "F area1 & F area2"});
   for (const char* field : {"triangles", "fts_edges", "buchi_states", "product_states", "product_edges",
-                            "halting_states", "full_product_states", "memory_bytes", "sccs", "satisfiable",
+                            "halting_states", "full_product_states", "memory_bytes", "sccs", "cycle_work",
+                            "satisfiable",
                             "halts", "prefix", "cycle", "cost", "prefix_cost", "cycle_cost", "cost_model",
                             "beta", "diagnosis", "seconds"}) {
     INFO(field);
@@ -78,6 +79,7 @@ TEST_CASE("JSON output: sizes, the plan and its costs") {
   }
   CHECK(j["satisfiable"] == true);
   CHECK(j["diagnosis"].is_null());
+  CHECK(j["cycle_work"] == 0);  // a co-safe task: its goals halt, no cycle is searched
   CHECK(j["cost_model"] == "hops");
   CHECK(j["beta"] == 1.0);
   CHECK(j["product_states"].get<std::size_t>() > 0);
@@ -260,6 +262,7 @@ TEST_CASE("the accepting-cycle searches give the same plan on any number of thre
     INFO(threads << ": " << r.err);
     REQUIRE(r.status == 0);
     auto plan = json::parse(r.out);
+    CHECK(plan["cycle_work"].get<std::size_t>() > 0);
     plan.erase("seconds");
     if (one.empty()) one = plan.dump();
     CHECK(plan.dump() == one);

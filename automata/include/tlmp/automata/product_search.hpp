@@ -66,6 +66,10 @@ struct Policy {
   std::vector<double> cost;
   /// The cycle cost of goal p if the optimum from p is p's own cycle, else +infinity.
   std::vector<double> own_cycle_cost;
+  /// Edge relaxations the goals' cycle searches spent (counted against
+  /// SearchOptions::max_cycle_work): a machine-independent measure of their effort, the same
+  /// on any number of threads; 0 when there are no cycle goals.
+  std::size_t cycle_work = 0;
 
   bool can_accept(std::uint32_t p) const {
     return cost[p] < std::numeric_limits<double>::infinity();

@@ -60,6 +60,8 @@ struct PlanStats {
   std::optional<std::size_t> sccs;
   std::size_t full_product_states = 0; ///< |Q| · |S| + |S0|: the count the paper reports
   std::size_t memory_bytes = 0;        ///< product + policy
+  /// Edge relaxations of the accepting-cycle searches (automata::Policy::cycle_work).
+  std::size_t cycle_work = 0;
   double seconds_product = 0;
   double seconds_search = 0;           ///< SCCs, policy and lasso
 };
