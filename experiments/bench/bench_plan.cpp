@@ -6,6 +6,7 @@
 //
 //   bench_plan [--quick] [--max-triangles N] [--tasks LIST] [--worlds LIST] [--no-length]
 //              [--timeout S] [--csv FILE] [--allocator thp|default] [--threads N]
+//              [--max-cycle-work N]
 //
 // With --csv, also one CSV row per case for experiments/run-all and plot.
 //
@@ -76,6 +77,8 @@ constexpr std::string_view kUsage = R"(usage: bench_plan [options]
                      cycle_work
   --threads N        threads for the cycle searches of recurrence tasks (SearchOptions::threads;
                      default 0: the machine's cores when there is enough work)
+  --max-cycle-work N limit on their edge relaxations (SearchOptions::max_cycle_work;
+                     default 2000000000)
   --allocator A      thp (default): the cases run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
                      so that malloc backs large arrays with transparent huge pages;
                      default: glibc's default allocator (every run first-touches 4 KiB pages)
@@ -317,8 +320,14 @@ struct PipelineRun {
 
 /// The planning pipeline by its parts: D' (planning_system), the product, then the search —
 /// Tarjan's SCCs, the feedback policy and the optimal lasso.
+/// What --threads and --max-cycle-work set for the searches.
+struct SearchSettings {
+  unsigned threads = 0;
+  std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
+};
+
 PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const ab::Point& x0, pl::CostModel cost,
-                         unsigned threads, Measured* first) {
+                         const SearchSettings& search, Measured* first) {
   const auto start = std::chrono::steady_clock::now();
   const au::LetteredSystem d = pl::planning_system(t, b, x0, cost);
   const double system_s = seconds_since(start);
@@ -332,7 +341,8 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
   }
   const auto search_start = std::chrono::steady_clock::now();
   au::SearchOptions options;
-  options.threads = threads;
+  options.threads = search.threads;
+  options.max_cycle_work = search.max_cycle_work;
   std::optional<au::Policy> policy;
   try {
     // As the Planner does: Tarjan only when some accepting state does not halt.
@@ -356,7 +366,8 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
   return {system_s, product_s, search_s};
 }
 
-Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::CostModel cost, unsigned threads) {
+Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::CostModel cost,
+                 const SearchSettings& search) {
   ab::Point x0 = ab::Point::Zero();
   const ab::Triangulation t = world == WorldKind::Grid ? grid_world(parameter, x0) : random_world(static_cast<double>(parameter), x0);
   // The tasks assume x0 lies in no region (G !c would be violated at once, F a met at once).
@@ -369,7 +380,7 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   Measured m;
   m.triangles = t.num_triangles();
   m.buchi_states = b.num_states();
-  const PipelineRun first = run_pipeline(t, b, x0, cost, threads, &m);
+  const PipelineRun first = run_pipeline(t, b, x0, cost, search, &m);
   if (!m.search_limit.empty()) {
     m.system_s = first.system_s;
     m.product_s = first.product_s;
@@ -383,7 +394,7 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   std::vector<PipelineRun> runs;
   const double first_total = first.system_s + first.product_s + first.search_s;
   for (double spent = 0; repeat_again(first_total, runs.size(), spent);) {
-    runs.push_back(run_pipeline(t, b, x0, cost, threads, nullptr));
+    runs.push_back(run_pipeline(t, b, x0, cost, search, nullptr));
     spent += runs.back().system_s + runs.back().product_s + runs.back().search_s;
   }
   if (runs.empty()) runs.push_back(first);
@@ -400,7 +411,8 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   // The same work through the public entry point, end to end, as a user of the API sees it.
   pl::PlanOptions options;
   options.cost = cost;
-  options.threads = threads;
+  options.threads = search.threads;
+  options.max_cycle_work = search.max_cycle_work;
   std::vector<double> planner_runs;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -437,8 +449,8 @@ std::optional<Measured> deserialise(const std::string& text) {
 }
 
 int child_main(const std::vector<std::string>& args) {
-  // --child FD WORLD PARAMETER TASK COST TIMEOUT THREADS
-  if (args.size() != 8) {
+  // --child FD WORLD PARAMETER TASK COST TIMEOUT THREADS MAX_CYCLE_WORK
+  if (args.size() != 9) {
     std::fprintf(stderr, "bench_plan: bad --child arguments\n");
     return 2;
   }
@@ -450,8 +462,10 @@ int child_main(const std::vector<std::string>& args) {
     const auto task = std::find_if(kTasks.begin(), kTasks.end(), [&](const Task& t) { return t.name == args[4]; });
     if (task == kTasks.end()) throw std::invalid_argument("unknown task " + args[4]);
     const pl::CostModel cost = args[5] == "hops" ? pl::CostModel::Hops : pl::CostModel::Length;
-    const auto threads = static_cast<unsigned>(std::strtoul(args[7].c_str(), nullptr, 10));
-    const std::string line = serialise(measure(world, parameter, *task, cost, threads));
+    SearchSettings search;
+    search.threads = static_cast<unsigned>(std::strtoul(args[7].c_str(), nullptr, 10));
+    search.max_cycle_work = std::strtoull(args[8].c_str(), nullptr, 10);
+    const std::string line = serialise(measure(world, parameter, *task, cost, search));
     if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) return 1;
     return 0;
   } catch (const std::exception& e) {
@@ -473,7 +487,7 @@ struct Outcome {
 /// Runs one case in a fresh process (fork, then exec of this program with --child) and reads
 /// its line back through a pipe; the child's peak resident set comes from wait4.
 Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost, unsigned timeout,
-                     bool huge_pages, unsigned threads) {
+                     bool huge_pages, const SearchSettings& search) {
   Outcome outcome;
   int fd[2];
   if (pipe(fd) != 0) {
@@ -485,9 +499,11 @@ Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost
   if (child == 0) {
     close(fd[0]);
     const std::string fd_text = std::to_string(fd[1]), parameter = std::to_string(size.parameter),
-                      timeout_text = std::to_string(timeout), threads_text = std::to_string(threads);
+                      timeout_text = std::to_string(timeout), threads_text = std::to_string(search.threads),
+                      work_text = std::to_string(search.max_cycle_work);
     const char* argv[] = {"bench_plan", "--child", fd_text.c_str(), world_name(size.world), parameter.c_str(),
-                          task.name.data(), cost_name(cost), timeout_text.c_str(), threads_text.c_str(), nullptr};
+                          task.name.data(), cost_name(cost), timeout_text.c_str(), threads_text.c_str(),
+                          work_text.c_str(), nullptr};
     if (huge_pages) {
       const char* tunables = std::getenv("GLIBC_TUNABLES");
       std::string value(kThpTunable);
@@ -530,7 +546,7 @@ struct Settings {
   unsigned timeout = 600;
   std::optional<std::string> csv;
   bool huge_pages = true;  ///< --allocator thp
-  unsigned threads = 0;    ///< --threads: SearchOptions::threads of the cycle searches
+  SearchSettings search;   ///< --threads, --max-cycle-work
 };
 
 std::vector<std::string> split(std::string_view list) {
@@ -583,7 +599,14 @@ Settings parse_settings(const std::vector<std::string>& args) {
       const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), threads);
       if (error != std::errc() || end != text.data() + text.size() || threads > 1024)
         usage_error("--threads: expected a whole number from 0 to 1024, not '" + text + "'");
-      s.threads = threads;
+      s.search.threads = threads;
+    } else if (flag == "--max-cycle-work") {
+      const std::string& text = value();
+      std::size_t work = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), work);
+      if (error != std::errc() || end != text.data() + text.size() || work == 0)
+        usage_error("--max-cycle-work: expected a whole number >= 1, not '" + text + "'");
+      s.search.max_cycle_work = work;
     } else if (flag == "--allocator") {
       const std::string& name = value();
       if (name == "thp") s.huge_pages = true;
@@ -611,13 +634,14 @@ Settings parse_settings(const std::vector<std::string>& args) {
   return s;
 }
 
-/// The header's words for --threads.
-std::string threads_label(unsigned threads) {
-  if (threads == 0) {
-    return "SearchOptions::threads = 0 (this machine: " + std::to_string(std::thread::hardware_concurrency()) +
-           " hardware threads, used when goals × states > 2^20)";
-  }
-  return std::to_string(threads) + (threads == 1 ? " thread" : " threads");
+/// The header's words for --threads and --max-cycle-work.
+std::string search_label(const SearchSettings& search) {
+  std::string label = search.threads == 0
+                          ? "SearchOptions::threads = 0 (this machine: " +
+                                std::to_string(std::thread::hardware_concurrency()) +
+                                " hardware threads, used when goals × states > 2^20)"
+                          : std::to_string(search.threads) + (search.threads == 1 ? " thread" : " threads");
+  return label + ", max_cycle_work " + std::to_string(search.max_cycle_work);
 }
 
 std::string world_label(const WorldSize& size) {
@@ -789,7 +813,7 @@ int main(int argc, char** argv) {
               "allocator: %s; cycle searches: %s.\n",
               settings.huge_pages ? "glibc with transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)"
                                   : "glibc's default",
-              threads_label(settings.threads).c_str());
+              search_label(settings.search).c_str());
   std::map<Key, Outcome> results;
   for (const Task* task : settings.tasks) {
     print_table_header(*task);
@@ -800,7 +824,7 @@ int main(int argc, char** argv) {
         if (size.nominal > settings.max_triangles) continue;
         for (const pl::CostModel cost : {pl::CostModel::Hops, pl::CostModel::Length}) {
           if (cost == pl::CostModel::Length && (!settings.length || size.nominal > kLengthUpTo)) continue;
-          Outcome outcome = run_isolated(size, *task, cost, settings.timeout, settings.huge_pages, settings.threads);
+          Outcome outcome = run_isolated(size, *task, cost, settings.timeout, settings.huge_pages, settings.search);
           print_row(size, cost, outcome);
           if (csv) {
             try {
