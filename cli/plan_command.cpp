@@ -311,7 +311,7 @@ int run_plan(const PlanArgs& args) {
   } catch (const au::ProductLimit& e) {
     throw UsageError(e.what());
   } catch (const au::SearchLimit& e) {
-    throw UsageError(e.what());
+    throw search_limit_error(e);
   }
   refine_diagnosis(plan, *t, phi, translate_options, *start);
 

@@ -43,6 +43,10 @@ planning::CostModel cost_model(const std::string& name) {
   throw UsageError("--cost '" + name + "': unknown cost model (use hops or length)");
 }
 
+UsageError search_limit_error(const automata::SearchLimit& e) {
+  return UsageError(std::string(e.what()) + " (option --max-cycle-work N)");
+}
+
 void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads) {
   command.add_option("--max-cycle-work", max_cycle_work,
                      "stop with an error beyond this many edge relaxations in the searches for "

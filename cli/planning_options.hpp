@@ -1,13 +1,15 @@
 #pragma once
 // Shared by `tlmp plan` and `tlmp simulate`: the --from point, the --cost model and the
-// options of the accepting-cycle searches.
+// options and the limit error of the accepting-cycle searches.
 
 #include <cstddef>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "common.hpp"
 #include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/automata/product_search.hpp"
 #include "tlmp/planning/plan.hpp"
 
 namespace tlmp::cli {
@@ -23,5 +25,9 @@ planning::CostModel cost_model(const std::string& name);
 
 /// --max-cycle-work N and --threads N: planning::PlanOptions::max_cycle_work and ::threads.
 void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads);
+
+/// The UsageError for a search that hit its limit: the library's message, with the option
+/// that raises the limit.
+UsageError search_limit_error(const automata::SearchLimit& e);
 
 }  // namespace tlmp::cli

@@ -270,7 +270,7 @@ int run_simulate(const SimulateArgs& args) {
   } catch (const au::ProductLimit& e) {
     throw UsageError(e.what());
   } catch (const au::SearchLimit& e) {
-    throw UsageError(e.what());
+    throw search_limit_error(e);
   }
   const pl::Plan& plan = planner->plan();
   if (!plan.satisfiable) {

@@ -368,7 +368,7 @@ class PathSearch {
       throw SearchLimit(
           "product search: the cycle searches exceeded SearchOptions::max_cycle_work = " +
           str(budget_.limit()) + " edge relaxations (at accepting state " + str(to_) +
-          "); raise the limit (tlmp plan --max-cycle-work) or simplify the specification");
+          "); raise the limit or simplify the specification");
     }
   }
 

@@ -320,14 +320,8 @@ struct PipelineRun {
 
 /// The planning pipeline by its parts: D' (planning_system), the product, then the search —
 /// Tarjan's SCCs, the feedback policy and the optimal lasso.
-/// What --threads and --max-cycle-work set for the searches.
-struct SearchSettings {
-  unsigned threads = 0;
-  std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
-};
-
 PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const ab::Point& x0, pl::CostModel cost,
-                         const SearchSettings& search, Measured* first) {
+                         const au::SearchOptions& options, Measured* first) {
   const auto start = std::chrono::steady_clock::now();
   const au::LetteredSystem d = pl::planning_system(t, b, x0, cost);
   const double system_s = seconds_since(start);
@@ -340,9 +334,6 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
     first->product_bytes = a.memory_bytes();
   }
   const auto search_start = std::chrono::steady_clock::now();
-  au::SearchOptions options;
-  options.threads = search.threads;
-  options.max_cycle_work = search.max_cycle_work;
   std::optional<au::Policy> policy;
   try {
     // As the Planner does: Tarjan only when some accepting state does not halt.
@@ -367,7 +358,7 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
 }
 
 Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::CostModel cost,
-                 const SearchSettings& search) {
+                 const au::SearchOptions& search) {
   ab::Point x0 = ab::Point::Zero();
   const ab::Triangulation t = world == WorldKind::Grid ? grid_world(parameter, x0) : random_world(static_cast<double>(parameter), x0);
   // The tasks assume x0 lies in no region (G !c would be violated at once, F a met at once).
@@ -462,7 +453,7 @@ int child_main(const std::vector<std::string>& args) {
     const auto task = std::find_if(kTasks.begin(), kTasks.end(), [&](const Task& t) { return t.name == args[4]; });
     if (task == kTasks.end()) throw std::invalid_argument("unknown task " + args[4]);
     const pl::CostModel cost = args[5] == "hops" ? pl::CostModel::Hops : pl::CostModel::Length;
-    SearchSettings search;
+    au::SearchOptions search;
     search.threads = static_cast<unsigned>(std::strtoul(args[7].c_str(), nullptr, 10));
     search.max_cycle_work = std::strtoull(args[8].c_str(), nullptr, 10);
     const std::string line = serialise(measure(world, parameter, *task, cost, search));
@@ -487,7 +478,7 @@ struct Outcome {
 /// Runs one case in a fresh process (fork, then exec of this program with --child) and reads
 /// its line back through a pipe; the child's peak resident set comes from wait4.
 Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost, unsigned timeout,
-                     bool huge_pages, const SearchSettings& search) {
+                     bool huge_pages, const au::SearchOptions& search) {
   Outcome outcome;
   int fd[2];
   if (pipe(fd) != 0) {
@@ -546,7 +537,7 @@ struct Settings {
   unsigned timeout = 600;
   std::optional<std::string> csv;
   bool huge_pages = true;  ///< --allocator thp
-  SearchSettings search;   ///< --threads, --max-cycle-work
+  au::SearchOptions search;  ///< --threads, --max-cycle-work (the default β)
 };
 
 std::vector<std::string> split(std::string_view list) {
@@ -562,6 +553,16 @@ std::vector<std::string> split(std::string_view list) {
 [[noreturn]] void usage_error(const std::string& message) {
   std::fprintf(stderr, "bench_plan: error: %s (see --help)\n", message.c_str());
   std::exit(2);
+}
+
+/// A whole number in [low, high] given to `flag`.
+std::size_t parse_count(std::string_view flag, std::string_view text, std::size_t low, std::size_t high) {
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value < low || value > high)
+    usage_error(std::string(flag) + ": expected a whole number from " + std::to_string(low) + " to " +
+                std::to_string(high) + ", not '" + std::string(text) + "'");
+  return value;
 }
 
 double parse_positive(std::string_view flag, std::string_view text) {
@@ -594,19 +595,9 @@ Settings parse_settings(const std::vector<std::string>& args) {
     } else if (flag == "--timeout") {
       s.timeout = static_cast<unsigned>(parse_positive(flag, value()));
     } else if (flag == "--threads") {
-      const std::string& text = value();
-      unsigned threads = 0;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), threads);
-      if (error != std::errc() || end != text.data() + text.size() || threads > 1024)
-        usage_error("--threads: expected a whole number from 0 to 1024, not '" + text + "'");
-      s.search.threads = threads;
+      s.search.threads = static_cast<unsigned>(parse_count(flag, value(), 0, 1024));
     } else if (flag == "--max-cycle-work") {
-      const std::string& text = value();
-      std::size_t work = 0;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), work);
-      if (error != std::errc() || end != text.data() + text.size() || work == 0)
-        usage_error("--max-cycle-work: expected a whole number >= 1, not '" + text + "'");
-      s.search.max_cycle_work = work;
+      s.search.max_cycle_work = parse_count(flag, value(), 1, std::numeric_limits<std::size_t>::max());
     } else if (flag == "--allocator") {
       const std::string& name = value();
       if (name == "thp") s.huge_pages = true;
@@ -635,11 +626,10 @@ Settings parse_settings(const std::vector<std::string>& args) {
 }
 
 /// The header's words for --threads and --max-cycle-work.
-std::string search_label(const SearchSettings& search) {
+std::string search_label(const au::SearchOptions& search) {
   std::string label = search.threads == 0
-                          ? "SearchOptions::threads = 0 (this machine: " +
-                                std::to_string(std::thread::hardware_concurrency()) +
-                                " hardware threads, used when goals × states > 2^20)"
+                          ? "SearchOptions::threads = 0 (automatic; this machine has " +
+                                std::to_string(std::thread::hardware_concurrency()) + " hardware threads)"
                           : std::to_string(search.threads) + (search.threads == 1 ? " thread" : " threads");
   return label + ", max_cycle_work " + std::to_string(search.max_cycle_work);
 }
