@@ -5,6 +5,7 @@
 #include <iostream>
 #include <new>
 #include <stdexcept>
+#include <string>
 
 #include "automata_commands.hpp"
 #include "check_controllers_command.hpp"
@@ -23,6 +24,25 @@ int report_error(const std::string& message) {
   return tlmp::cli::kBadInput;
 }
 
+/// The first argument when it is neither an option nor a command: CLI11 would only say "A
+/// subcommand is required", which does not name the mistyped word.
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  const std::string word = argv[1];
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->check_name(word)) return {};
+  }
+  return word;
+}
+
+std::string command_names(const CLI::App& app) {
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  return names;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,6 +57,10 @@ int main(int argc, char** argv) {
   tlmp::cli::register_simulate_command(app, status);
   tlmp::cli::register_verify_command(app, status);
   tlmp::cli::register_check_controllers_command(app, status);
+  if (const std::string word = unknown_command(app, argc, argv); !word.empty()) {
+    return report_error("unknown command '" + word + "' (commands: " + command_names(app) +
+                        "; run with --help for usage)");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

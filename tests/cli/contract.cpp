@@ -54,6 +54,14 @@ TEST_CASE("bad usage exits 2 with tlmp: error") {
   }
 }
 
+TEST_CASE("a mistyped command is named, with the commands there are") {
+  const Run r = tlmp({"frobnicate", "x"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::StartsWith("tlmp: error: unknown command 'frobnicate'") &&
+                        Catch::Contains("plan") && Catch::Contains("simulate"));
+  CHECK(tlmp({"--version"}).status == 0);
+}
+
 TEST_CASE("state limits must be whole numbers >= 1, said in words") {
   for (const std::string bad : {"0", "-4", "12x", "1e3"}) {
     Run r = tlmp({"translate", "F a", "--max-states", bad});
