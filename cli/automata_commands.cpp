@@ -167,6 +167,7 @@ int run_emptiness(const EmptinessArgs& args) {
 void register_automata_commands(CLI::App& app, int& status) {
   auto t = std::make_shared<TranslateArgs>();
   CLI::App* translate = app.add_subcommand("translate", "translate an LTL formula into a Büchi automaton");
+  translate->footer(wrapped("The automaton as HOA (default), a SPIN never claim or DOT; --stats for its size."));
   translate->add_option("FORMULA", t->formula, "LTL formula")->required();
   translate->add_option("--format,-f", t->format, "output format")
       ->check(CLI::IsMember({"hoa", "never", "dot"}))
@@ -180,8 +181,8 @@ void register_automata_commands(CLI::App& app, int& status) {
   translate->callback([t, &status] { status = run_translate(*t); });
 
   auto a = std::make_shared<AcceptsArgs>();
-  CLI::App* accepts = app.add_subcommand(
-      "accepts", "does the translated automaton accept the lasso word? exit 0 if so, 1 if not");
+  CLI::App* accepts = app.add_subcommand("accepts", "does the formula's automaton accept a lasso word?");
+  accepts->footer(wrapped("Translates FORMULA and runs the automaton on the lasso word. Exit 0 if it accepts, 1 if not."));
   accepts->add_option("FORMULA", a->formula, "LTL formula")->required();
   accepts->add_option("--word,-w", a->word, "lasso word, e.g. 'a; a b; (b; !a)'")->required();
   accepts->add_option("--exclusive,-e", a->exclusive, "a group of mutually exclusive propositions (repeatable)");
@@ -189,8 +190,8 @@ void register_automata_commands(CLI::App& app, int& status) {
   accepts->callback([a, &status] { status = run_accepts(*a); });
 
   auto e = std::make_shared<EmptinessArgs>();
-  CLI::App* emptiness = app.add_subcommand(
-      "emptiness", "emptiness of an automaton in HOA or never-claim form: exit 0 with an accepting lasso, 1 if empty");
+  CLI::App* emptiness = app.add_subcommand("emptiness", "is an automaton (HOA or never claim) empty?");
+  emptiness->footer(wrapped("Exit 0 with an accepting lasso of the automaton, 1 if its language is empty."));
   emptiness->add_option("FILE", e->file, "automaton file, or - for standard input")->required();
   emptiness->add_flag("--json", e->json, "print one JSON object on stdout");
   emptiness->callback([e, &status] { status = run_emptiness(*e); });

@@ -1,6 +1,13 @@
 #include "common.hpp"
 
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <variant>
 
@@ -53,6 +60,56 @@ std::vector<FormulaInput> read_formulas(const std::string& formula, const std::s
   }
   if (in.bad()) throw UsageError(file + ": read error");
   return inputs;
+}
+
+std::size_t whole_number(const std::string& option, const std::string& text, long long min,
+                         long long max) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(begin, &end, 10);
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || v < min || v > max) {
+    throw UsageError(option + " '" + text + "': expected a whole number from " + std::to_string(min) +
+                     " to " + std::to_string(max));
+  }
+  return static_cast<std::size_t>(v);
+}
+
+std::uint64_t seed_number(const std::string& option, const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(begin, &end, 10);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text.front())) ||
+      end != begin + text.size() || errno == ERANGE) {
+    throw UsageError(option + " '" + text + "': expected a whole number from 0 to " +
+                     std::to_string(std::numeric_limits<std::uint64_t>::max()));
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+std::string number_text(double v) {
+  if (std::isinf(v)) return v > 0 ? "∞" : "-∞";
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6).ptr;
+  return std::string(buffer, end);
+}
+
+std::string wrapped(const std::string& text) {
+  constexpr std::size_t kWidth = 79;
+  std::string out, line;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find(' ', begin), text.size());
+    const std::string word = text.substr(begin, end - begin);
+    if (!line.empty() && line.size() + 1 + word.size() > kWidth) {
+      out += line + '\n';
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    begin = end + 1;
+  }
+  return out + line;
 }
 
 void print_json(const nlohmann::json& value) { std::cout << value.dump() << '\n'; }

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,7 +15,7 @@
 
 namespace tlmp::cli {
 
-/// Exit statuses of the command-line contract (DESIGN.md, "Command line").
+/// Exit statuses of the command-line contract (docs/cli.md).
 enum ExitStatus : int { kSuccess = 0, kNegative = 1, kBadInput = 2 };
 
 /// Bad usage or bad input: printed as `tlmp: error: <what>`, exit status 2.
@@ -48,6 +50,21 @@ inline constexpr unsigned kMaxThreads = 1024;
 
 /// CLI11 check for counts that may be 0 (--threads): a whole number from 0 to `most`.
 CLI::Validator whole_number_at_most(unsigned most);
+
+/// A whole number in [min, max] given to `option`, else UsageError naming the option and the
+/// range (a sign, a fraction or trailing text is refused, not truncated).
+std::size_t whole_number(const std::string& option, const std::string& text, long long min,
+                         long long max);
+
+/// A seed given to `option`: a whole number from 0 to 2^64 − 1 (a negative one is refused, not
+/// wrapped).
+std::uint64_t seed_number(const std::string& option, const std::string& text);
+
+/// Six significant digits, ∞ for infinity: times and lengths in messages and summaries.
+std::string number_text(double v);
+
+/// A command's footer for its own --help: `text` wrapped at 79 columns.
+std::string wrapped(const std::string& text);
 
 /// Prints one JSON value on stdout, as `--json` promises.
 void print_json(const nlohmann::json& value);

@@ -144,7 +144,7 @@ int run_eval(const EvalOptions& options) {
 }  // namespace
 
 void register_ltl_commands(CLI::App& app, int& status) {
-  CLI::App* ltl = app.add_subcommand("ltl", "formula tools: print, nnf, simplify, classify, eval");
+  CLI::App* ltl = app.add_subcommand("ltl", "print, rewrite, classify and evaluate formulas");
   ltl->require_subcommand(1);
 
   struct Transform {
@@ -162,14 +162,14 @@ void register_ltl_commands(CLI::App& app, int& status) {
   }
 
   auto classify_options = std::make_shared<FormulaOptions>();
-  CLI::App* classify = ltl->add_subcommand(
-      "classify", "size, propositions, stutter invariance and the syntactic class of the temporal hierarchy");
+  CLI::App* classify = ltl->add_subcommand("classify", "size, propositions and syntactic class");
+  classify->footer(wrapped("Size, propositions, stutter invariance and the syntactic class of the temporal hierarchy."));
   add_formula_options(*classify, *classify_options, false);
   classify->callback([classify_options, &status] { status = run_classify(*classify_options); });
 
   auto eval_options = std::make_shared<EvalOptions>();
-  CLI::App* eval = ltl->add_subcommand(
-      "eval", "truth of the formula on a lasso word (the semantics oracle); exit 0 if true, 1 if false");
+  CLI::App* eval = ltl->add_subcommand("eval", "truth of the formula on a lasso word");
+  eval->footer(wrapped("The semantics oracle on an ultimately periodic word. Exit 0 if true, 1 if false."));
   eval->add_option("FORMULA", eval_options->formula, "LTL formula")->required();
   eval->add_option("--word,-w", eval_options->word,
                    "lasso word: letters separated by ';', the cycle in parentheses, e.g. 'a; a b; (b; !a)'")

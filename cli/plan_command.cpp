@@ -1,10 +1,9 @@
-// `tlmp plan`: Algorithms 1–2 of the paper on a world file — triangulate, translate, build the
-// product, search it — and the plan as a summary or JSON, optionally drawn as SVG; the
-// diagnosis when no plan exists.
+// `tlmp plan`: Algorithms 1–2 of the paper on a world file (planning::Task: triangulate,
+// translate, build the product, search it) and the plan as a summary or JSON, optionally
+// drawn as SVG; the diagnosis when no plan exists.
 #include "plan_command.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -21,10 +20,11 @@
 #include "tlmp/abstraction/svg.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
-#include "tlmp/automata/emptiness.hpp"
-#include "tlmp/automata/translate.hpp"
+#include "tlmp/automata/product.hpp"
+#include "tlmp/automata/product_search.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 
 namespace tlmp::cli {
 
@@ -34,7 +34,6 @@ using nlohmann::json;
 namespace ab = tlmp::abstraction;
 namespace au = tlmp::automata;
 namespace pl = tlmp::planning;
-using Clock = std::chrono::steady_clock;
 
 struct PlanArgs {
   std::string world;
@@ -45,24 +44,10 @@ struct PlanArgs {
   std::size_t max_product_states = au::ProductOptions{}.max_states;
   std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
   unsigned threads = 0;
-  std::optional<double> max_area, max_edge, min_angle;
+  pl::MeshOverrides mesh;
   std::string svg;
   bool json = false;
 };
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// The world's mesh field, with the command line's values in place of its own (as `tlmp
-/// triangulate` does).
-ab::MeshOptions mesh_options(const ab::Workspace& w, const PlanArgs& args) {
-  ab::MeshOptions mesh = w.mesh;
-  if (args.max_area) mesh.max_area = args.max_area;
-  if (args.max_edge) mesh.max_edge = args.max_edge;
-  if (args.min_angle) mesh.min_angle = *args.min_angle;
-  return mesh;
-}
 
 const char* kind_name(pl::Diagnosis::Kind kind) {
   switch (kind) {
@@ -230,97 +215,30 @@ void print_summary(const pl::Plan& plan, const PlanArgs& args, const std::string
   if (!args.svg.empty()) std::cout << "svg:          " << args.svg << '\n';
 }
 
-/// The translator groups the world's disjoint regions as exclusive, which makes φ's automaton
-/// empty when φ needs two of them at once; the world cannot offer such a letter either, so the
-/// plan is right, but the reason is the world, not φ: diagnose with the plain automaton then.
-void refine_diagnosis(pl::Plan& plan, const ab::Triangulation& t, logic::Formula phi,
-                      const au::TranslateOptions& options, const ab::Point& start) {
-  if (!plan.diagnosis || plan.diagnosis->kind != pl::Diagnosis::Kind::FormulaUnsatisfiable ||
-      options.exclusive.empty()) {
-    return;
-  }
-  au::TranslateOptions plain = options;
-  plain.exclusive.clear();
-  try {
-    const au::Buchi b = au::translate(phi, plain);
-    if (au::find_accepting_lasso(b)) plan.diagnosis = pl::diagnose(t, b, start);
-  } catch (const std::runtime_error&) {
-    // Past a limit the plain automaton explains nothing more: keep the first diagnosis.
-  }
-}
-
 int run_plan(const PlanArgs& args) {
   const logic::Formula phi = read_specification(args.formula);
-  const pl::CostModel cost = cost_model(args.cost);
   if (!std::isfinite(args.beta) || args.beta < 0) {
     std::ostringstream message;
     message << "--beta " << args.beta << ": the cycle weight must be a finite number >= 0";
     throw UsageError(message.str());
   }
-  ab::Workspace w;
-  try {
-    w = ab::load_world(args.world);
-  } catch (const ab::WorldError& e) {
-    throw UsageError(e.what());
-  }
-  std::optional<ab::Point> start;
-  if (!args.from.empty()) start = parse_point(args.from);
-  else start = w.initial;
-  if (!start) throw UsageError(args.world + ": the world has no initial point: give --from X,Y");
+  pl::TaskOptions options;
+  options.plan.cost = cost_model(args.cost);
+  options.plan.beta = args.beta;
+  options.plan.product.max_states = args.max_product_states;
+  options.plan.max_cycle_work = args.max_cycle_work;
+  options.plan.threads = args.threads;
+  options.start = start_option(args.from);
+  const pl::Task task = make_task(load_scene(args.world, args.mesh), phi, options);
+  const pl::Plan& plan = task.plan();
+  const Timings seconds{task.seconds().translate, task.seconds().triangulate};
 
-  Timings seconds;
-  auto clock = Clock::now();
-  std::optional<ab::Triangulation> t;
-  try {
-    t.emplace(ab::triangulate(w, mesh_options(w, args)));
-  } catch (const ab::TriangulationError& e) {
-    throw UsageError(args.world + ": " + e.what());
-  }
-  seconds.triangulate = seconds_since(clock);
-  if (!t->locate(*start).triangle) {
-    throw UsageError("--from " + point_text(*start) + ": the point is not in the free space of " + args.world);
-  }
-
-  const au::TranslateOptions translate_options = pl::translate_options_for(*t, phi);
-  clock = Clock::now();
-  std::optional<au::Buchi> b;
-  try {
-    b.emplace(au::translate(phi, translate_options));
-  } catch (const au::TranslationLimit& e) {
-    throw UsageError(e.what());
-  }
-  seconds.translate = seconds_since(clock);
-  for (const logic::Formula& ap : phi.aps()) {
-    const auto& regions = t->region_names();
-    if (std::find(regions.begin(), regions.end(), ap.ap_name()) == regions.end()) {
-      std::cerr << "tlmp: warning: " << ap.ap_name() << " is not a region of " << args.world
-                << ": it is false everywhere\n";
-    }
-  }
-
-  pl::PlanOptions options;
-  options.cost = cost;
-  options.beta = args.beta;
-  options.product.max_states = args.max_product_states;
-  options.max_cycle_work = args.max_cycle_work;
-  options.threads = args.threads;
-  pl::Plan plan;
-  try {
-    const pl::Planner planner(*t, *b, *start, options);
-    plan = planner.plan();
-  } catch (const au::ProductLimit& e) {
-    throw UsageError(e.what());
-  } catch (const au::SearchLimit& e) {
-    throw search_limit_error(e);
-  }
-  refine_diagnosis(plan, *t, phi, translate_options, *start);
-
-  if (!args.svg.empty()) write_svg(args.svg, w, *t, plan, *start);
+  if (!args.svg.empty()) write_svg(args.svg, task.scene().world, task.triangulation(), plan, task.start());
   const std::string formula = logic::to_string(phi);
   if (args.json) {
-    print_json(plan_json(plan, args, formula, *start, seconds));
+    print_json(plan_json(plan, args, formula, task.start(), seconds));
   } else {
-    print_summary(plan, args, formula, *start, seconds);
+    print_summary(plan, args, formula, task.start(), seconds);
   }
   if (!plan.satisfiable) {
     std::cerr << "tlmp: no plan: " << kind_name(plan.diagnosis->kind) << '\n';
@@ -333,9 +251,11 @@ int run_plan(const PlanArgs& args) {
 
 void register_plan_command(CLI::App& app, int& status) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* command = app.add_subcommand(
-      "plan", "the optimal discrete plan for an LTL task on a world (product of its FTS with the "
-              "formula's Büchi automaton); exit 1 with a diagnosis when there is none");
+  CLI::App* command = app.add_subcommand("plan", "the optimal discrete plan for a task on a world");
+  command->footer(wrapped(
+      "Algorithms 1-2: triangulates the world, translates FORMULA, builds the product of the "
+      "FTS with the Büchi automaton and finds the optimal accepting lasso. Exit 0 with the plan, "
+      "1 with a diagnosis when there is none."));
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
   command->add_option("FORMULA", args->formula, "LTL formula over the world's region names")->required();
   command->add_option("--from", args->from, "start point X,Y (default: the world's initial point)");
@@ -350,9 +270,7 @@ void register_plan_command(CLI::App& app, int& status) {
       ->check(at_least_one())
       ->capture_default_str();
   add_cycle_search_options(*command, args->max_cycle_work, args->threads);
-  command->add_option("--max-area", args->max_area, "refine until no triangle is larger (overrides the world's mesh.max_area)");
-  command->add_option("--max-edge", args->max_edge, "refine until no edge is longer (overrides mesh.max_edge)");
-  command->add_option("--min-angle", args->min_angle, "minimum angle in degrees, at most 30 (overrides mesh.min_angle)");
+  add_mesh_options(*command, args->mesh);
   command->add_option("--svg", args->svg, "draw the world, its triangles and the planned path to FILE");
   command->add_flag("--json", args->json,
                     "print one JSON object: sizes (triangles, fts_edges, buchi_states, "

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 #include "common.hpp"
+#include "tlmp/automata/product.hpp"
+#include "tlmp/automata/translate.hpp"
 
 namespace tlmp::cli {
 
@@ -59,6 +62,49 @@ void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, un
                      "enough work); the plan is the same on any number")
       ->check(whole_number_at_most(kMaxThreads))
       ->capture_default_str();
+}
+
+void add_mesh_options(CLI::App& command, planning::MeshOverrides& mesh) {
+  command.add_option("--max-area", mesh.max_area,
+                     "refine until no triangle is larger (overrides the world's mesh.max_area)");
+  command.add_option("--max-edge", mesh.max_edge,
+                     "refine until no edge is longer (overrides mesh.max_edge)");
+  command.add_option("--min-angle", mesh.min_angle,
+                     "minimum angle in degrees, at most 30 (overrides mesh.min_angle)");
+}
+
+std::optional<abstraction::Point> start_option(const std::string& from) {
+  if (from.empty()) return std::nullopt;
+  return parse_point(from);
+}
+
+std::shared_ptr<const planning::Scene> load_scene(const std::string& world,
+                                                  const planning::MeshOverrides& mesh) {
+  try {
+    return std::make_shared<const planning::Scene>(planning::load_scene(world, mesh));
+  } catch (const planning::TaskError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+planning::Task make_task(std::shared_ptr<const planning::Scene> scene, logic::Formula phi,
+                         const planning::TaskOptions& options) {
+  if (!options.start && !scene->world.initial) {
+    throw UsageError(scene->label + ": the world has no initial point: give --from X,Y");
+  }
+  try {
+    planning::Task task(std::move(scene), phi, options);
+    for (const std::string& warning : task.warnings()) std::cerr << "tlmp: warning: " << warning << '\n';
+    return task;
+  } catch (const planning::TaskError& e) {
+    throw UsageError(e.what());
+  } catch (const automata::TranslationLimit& e) {
+    throw UsageError(e.what());
+  } catch (const automata::ProductLimit& e) {
+    throw UsageError(e.what());
+  } catch (const automata::SearchLimit& e) {
+    throw search_limit_error(e);
+  }
 }
 
 }  // namespace tlmp::cli

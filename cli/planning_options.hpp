@@ -1,8 +1,11 @@
 #pragma once
-// Shared by `tlmp plan` and `tlmp simulate`: the --from point, the --cost model and the
-// options and the limit error of the accepting-cycle searches.
+// Shared by the commands on a world (plan, simulate, check-controllers, triangulate): the
+// --from point, the --cost model, the mesh options, the options and the limit error of the
+// accepting-cycle searches, and the task of Algorithm 1 with its errors as UsageError.
 
 #include <cstddef>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +14,7 @@
 #include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/automata/product_search.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 
 namespace tlmp::cli {
 
@@ -25,6 +29,22 @@ planning::CostModel cost_model(const std::string& name);
 
 /// --max-cycle-work N and --threads N: planning::PlanOptions::max_cycle_work and ::threads.
 void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads);
+
+/// --max-area, --max-edge and --min-angle: planning::MeshOverrides of the world's mesh field.
+void add_mesh_options(CLI::App& command, planning::MeshOverrides& mesh);
+
+/// The start point of --from, or none (the world's initial point) when `from` is empty.
+std::optional<abstraction::Point> start_option(const std::string& from);
+
+/// planning::load_scene, with bad input as UsageError; shared, so that the task and the
+/// command can both hold it.
+std::shared_ptr<const planning::Scene> load_scene(const std::string& world,
+                                                  const planning::MeshOverrides& mesh);
+
+/// planning::Task on the scene (Algorithm 1), with bad input and the limits as UsageError and
+/// the task's warnings printed on stderr.
+planning::Task make_task(std::shared_ptr<const planning::Scene> scene, logic::Formula phi,
+                         const planning::TaskOptions& options);
 
 /// The UsageError for a search that hit its limit: the library's message, with the option
 /// that raises the limit.

@@ -1,5 +1,5 @@
 // `tlmp simulate`: the closed-loop hybrid controller (Algorithm 3 with Remark 1) on a world
-// file — triangulate, translate, plan (Algorithms 1–2), then simulate the robot under the
+// file — the task of Algorithms 1–2 (planning::Task), then simulate the robot under the
 // supervisor, against the adversary of Definition 1 — with a summary or JSON, the trajectory
 // file TRAJ.json and a Fig.-1-like SVG.
 #include "simulate_command.hpp"
@@ -24,11 +24,11 @@
 #include "tlmp/abstraction/svg.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
-#include "tlmp/automata/translate.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/semantics.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 
 namespace tlmp::cli {
 
@@ -57,74 +57,16 @@ struct SimulateArgs {
   std::string max_replans;
   std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
   unsigned threads = 0;
+  pl::MeshOverrides mesh;
   std::string svg;
   std::string out;
   bool json = false;
 };
 
-/// A whole number in [min, max] given to `option`.
-std::size_t count(const std::string& option, const std::string& text, long long min, long long max) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(begin, &end, 10);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || v < min || v > max) {
-    throw UsageError(option + " '" + text + "': expected a whole number from " + std::to_string(min) +
-                     " to " + std::to_string(max));
-  }
-  return static_cast<std::size_t>(v);
-}
-
 void write_text(const std::string& file, const std::string& what, const std::string& text) {
   std::ofstream out(file);
   if (out) out << text;
   if (!out) throw UsageError(file + ": cannot write the " + what);
-}
-
-struct Task {
-  ab::Workspace world;
-  std::optional<ab::Triangulation> t;
-  logic::Formula phi;
-  std::optional<au::Buchi> b;
-  ab::Point start = ab::Point::Zero();
-};
-
-/// The world, its triangulation (the world's mesh options), φ's automaton and the start point,
-/// with every bad input as a UsageError.
-Task load_task(const SimulateArgs& args) {
-  Task task{{}, std::nullopt, read_specification(args.formula), std::nullopt};
-  try {
-    task.world = ab::load_world(args.world);
-  } catch (const ab::WorldError& e) {
-    throw UsageError(e.what());
-  }
-  std::optional<ab::Point> start;
-  if (!args.from.empty()) start = parse_point(args.from);
-  else start = task.world.initial;
-  if (!start) throw UsageError(args.world + ": the world has no initial point: give --from X,Y");
-  task.start = *start;
-  try {
-    task.t.emplace(ab::triangulate(task.world, task.world.mesh));
-  } catch (const ab::TriangulationError& e) {
-    throw UsageError(args.world + ": " + e.what());
-  }
-  if (!task.t->locate(task.start).triangle) {
-    throw UsageError("--from " + point_text(task.start) + ": the point is not in the free space of " +
-                     args.world);
-  }
-  try {
-    task.b.emplace(au::translate(task.phi, pl::translate_options_for(*task.t, task.phi)));
-  } catch (const au::TranslationLimit& e) {
-    throw UsageError(e.what());
-  }
-  for (const logic::Formula& ap : task.phi.aps()) {
-    const auto& regions = task.t->region_names();
-    if (std::find(regions.begin(), regions.end(), ap.ap_name()) == regions.end()) {
-      std::cerr << "tlmp: warning: " << ap.ap_name() << " is not a region of " << args.world
-                << ": it is false everywhere\n";
-    }
-  }
-  return task;
 }
 
 struct Settings {
@@ -138,11 +80,11 @@ Settings settings_of(const SimulateArgs& args) {
   s.plan.cost = cost_model(args.cost);
   s.plan.max_cycle_work = args.max_cycle_work;
   s.plan.threads = args.threads;
-  s.adversary.teleports = count("--teleports", args.teleports, 0, kMaxTeleports);
+  s.adversary.teleports = whole_number("--teleports", args.teleports, 0, kMaxTeleports);
   s.adversary.seed = args.seed;
-  s.execution.laps = count("--laps", args.laps, 1, 1'000'000);
+  s.execution.laps = whole_number("--laps", args.laps, 1, 1'000'000);
   if (!args.max_replans.empty()) {
-    s.execution.max_replans = count("--max-replans", args.max_replans, 0, 1'000'000'000);
+    s.execution.max_replans = whole_number("--max-replans", args.max_replans, 0, 1'000'000'000);
   }
   if (args.sample_dt) {
     if (!(*args.sample_dt > 0) || !std::isfinite(*args.sample_dt)) {
@@ -178,12 +120,12 @@ double simulated_time(const hy::ExecutionResult& r) {
   return r.trajectory.samples.empty() ? 0 : r.trajectory.samples.back().t;
 }
 
-json summary_json(const SimulateArgs& args, const Task& task, const Settings& s, const pl::Plan& plan,
+json summary_json(const SimulateArgs& args, const pl::Task& task, const Settings& s, const pl::Plan& plan,
                   const hy::ExecutionResult* r) {
   const pl::PlanStats& stats = plan.stats;
   json j = {{"world", args.world},
-            {"formula", logic::to_string(task.phi)},
-            {"from", {task.start.x(), task.start.y()}},
+            {"formula", logic::to_string(task.formula())},
+            {"from", {task.start().x(), task.start().y()}},
             {"mode", args.sample_dt ? "sampled" : "event-driven"},
             {"sample_dt", args.sample_dt ? json(*args.sample_dt) : json(nullptr)},
             {"slow_down", args.slow_down},
@@ -217,19 +159,19 @@ json summary_json(const SimulateArgs& args, const Task& task, const Settings& s,
   j["simulated_time"] = simulated_time(*r);
   j["seconds"] = r->seconds;
   j["observed_word"] = logic::to_string(r->observed_word);
-  j["observed_word_satisfies"] = logic::evaluate(task.phi, r->observed_word);
+  j["observed_word_satisfies"] = logic::evaluate(task.formula(), r->observed_word);
   j["notes"] = r->notes;
   j["svg"] = args.svg.empty() ? json(nullptr) : json(args.svg);
   j["out"] = args.out.empty() ? json(nullptr) : json(args.out);
   return j;
 }
 
-void print_summary(const SimulateArgs& args, const Task& task, const Settings& s, const pl::Plan& plan,
+void print_summary(const SimulateArgs& args, const pl::Task& task, const Settings& s, const pl::Plan& plan,
                    const hy::ExecutionResult* r) {
   const pl::PlanStats& stats = plan.stats;
   std::cout << "world:        " << args.world << '\n'
-            << "formula:      " << logic::to_string(task.phi) << '\n'
-            << "start:        " << point_text(task.start) << '\n'
+            << "formula:      " << logic::to_string(task.formula()) << '\n'
+            << "start:        " << point_text(task.start()) << '\n'
             << "triangles:    " << stats.triangles << '\n'
             << "automaton:    " << stats.buchi_states << " Büchi states\n"
             << "product:      " << stats.product_states << " reachable states (|Q|·|S| + |S0|: "
@@ -255,7 +197,7 @@ void print_summary(const SimulateArgs& args, const Task& task, const Settings& s
   time << std::fixed << std::setprecision(3) << simulated_time(*r) << " s simulated, " << r->seconds
        << " s wall";
   std::cout << "time:         " << time.str() << '\n'
-            << "word ⊨ φ:     " << (logic::evaluate(task.phi, r->observed_word) ? "yes" : "no") << '\n';
+            << "word ⊨ φ:     " << (logic::evaluate(task.formula(), r->observed_word) ? "yes" : "no") << '\n';
   for (const std::string& note : r->notes) std::cout << "note:         " << note << '\n';
   if (!args.out.empty()) std::cout << "trajectory:   " << args.out << '\n';
   if (!args.svg.empty()) std::cout << "svg:          " << args.svg << '\n';
@@ -263,16 +205,12 @@ void print_summary(const SimulateArgs& args, const Task& task, const Settings& s
 
 int run_simulate(const SimulateArgs& args) {
   const Settings settings = settings_of(args);
-  const Task task = load_task(args);
-  std::optional<pl::Planner> planner;
-  try {
-    planner.emplace(*task.t, *task.b, task.start, settings.plan);
-  } catch (const au::ProductLimit& e) {
-    throw UsageError(e.what());
-  } catch (const au::SearchLimit& e) {
-    throw search_limit_error(e);
-  }
-  const pl::Plan& plan = planner->plan();
+  const logic::Formula phi = read_specification(args.formula);
+  pl::TaskOptions options;
+  options.plan = settings.plan;
+  options.start = start_option(args.from);
+  const pl::Task task = make_task(load_scene(args.world, args.mesh), phi, options);
+  const pl::Plan& plan = task.plan();
   if (!plan.satisfiable) {
     if (args.json) print_json(summary_json(args, task, settings, plan, nullptr));
     else print_summary(args, task, settings, plan, nullptr);
@@ -281,7 +219,8 @@ int run_simulate(const SimulateArgs& args) {
   }
   hy::ExecutionResult result;
   try {
-    result = hy::run_closed_loop(*task.t, *task.b, *planner, task.start, settings.execution,
+    result = hy::run_closed_loop(task.triangulation(), task.automaton(), task.planner(), task.start(),
+                                 settings.execution,
                                  settings.adversary);
   } catch (const hy::SimulationError& e) {
     throw UsageError(std::string("simulation failed: ") + e.what());
@@ -290,11 +229,11 @@ int run_simulate(const SimulateArgs& args) {
   }
   if (!args.out.empty()) {
     write_text(args.out, "trajectory file",
-               hy::trajectory_json(result, plan, args.world, logic::to_string(task.phi)));
+               hy::trajectory_json(result, plan, args.world, logic::to_string(task.formula())));
   }
   if (!args.svg.empty()) {
     write_text(args.svg, "SVG file",
-               ab::draw_svg(task.world, &*task.t, ab::SvgOptions{}, hy::trajectory_overlays(result)));
+               ab::draw_svg(task.scene().world, &task.triangulation(), ab::SvgOptions{}, hy::trajectory_overlays(result)));
   }
   if (args.json) print_json(summary_json(args, task, settings, plan, &result));
   else print_summary(args, task, settings, plan, &result);
@@ -306,10 +245,11 @@ int run_simulate(const SimulateArgs& args) {
 void register_simulate_command(CLI::App& app, int& status) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* command = app.add_subcommand(
-      "simulate",
-      "run the closed-loop hybrid controller (Algorithm 3) on a world: the robot follows the plan "
-      "under a supervisor that replans after divergences, against an adversary that teleports it; "
-      "exit 0 when the task is completed, 1 when violated or not completed");
+      "simulate", "simulate the closed-loop controller (Algorithm 3)");
+  command->footer(wrapped(
+      "The robot follows the plan under a supervisor that replans after divergences, against an "
+      "adversary that teleports it (Definition 1). Exit 0 when the task is completed, 1 when it "
+      "is violated or not completed."));
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
   command->add_option("FORMULA", args->formula, "LTL formula over the world's region names")->required();
   command->add_option("--from", args->from, "start point X,Y (default: the world's initial point)");
@@ -333,6 +273,7 @@ void register_simulate_command(CLI::App& app, int& status) {
   command->add_option("--max-replans", args->max_replans,
                       "stop (not accepted) after this many replans (default 10000)");
   add_cycle_search_options(*command, args->max_cycle_work, args->threads);
+  add_mesh_options(*command, args->mesh);
   command->add_option("--svg", args->svg,
                       "draw the world, its triangles and the trajectory to FILE, divergences circled");
   command->add_option("--out", args->out,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "planning_options.hpp"
 #include "tlmp/abstraction/fts.hpp"
 #include "tlmp/abstraction/svg.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
@@ -27,20 +28,11 @@ namespace ab = tlmp::abstraction;
 
 struct TriangulateOptions {
   std::string world;
-  std::optional<double> max_area, max_edge, min_angle;
+  planning::MeshOverrides mesh;
   std::string svg;
   bool ids = false;
   bool json = false;
 };
-
-/// The world's mesh field, with the command line's values in place of its own.
-ab::MeshOptions mesh_options(const ab::Workspace& w, const TriangulateOptions& options) {
-  ab::MeshOptions mesh = w.mesh;
-  if (options.max_area) mesh.max_area = options.max_area;
-  if (options.max_edge) mesh.max_edge = options.max_edge;
-  if (options.min_angle) mesh.min_angle = *options.min_angle;
-  return mesh;
-}
 
 json mesh_json(const ab::MeshOptions& mesh) {
   json j = {{"min_angle", mesh.min_angle}};
@@ -67,12 +59,6 @@ void write_svg(const std::string& file, const ab::Workspace& w, const ab::Triang
   if (!out) throw UsageError(file + ": cannot write the SVG file");
 }
 
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 void print_summary(const ab::Workspace& w, const ab::Triangulation& t, const ab::Fts& fts,
                    const ab::MeshOptions& mesh, const ab::TriangulationStats& stats,
                    const std::string& svg) {
@@ -90,9 +76,9 @@ void print_summary(const ab::Workspace& w, const ab::Triangulation& t, const ab:
             << "components:  " << fts.num_components() << '\n';
   if (w.initial) std::cout << "initial:     triangle " << fts.initial_states().front() << '\n';
   std::vector<std::string> bounds;
-  if (mesh.max_area) bounds.push_back("max_area " + number(*mesh.max_area));
-  if (mesh.max_edge) bounds.push_back("max_edge " + number(*mesh.max_edge));
-  if (mesh.min_angle > 0) bounds.push_back("min_angle " + number(mesh.min_angle));
+  if (mesh.max_area) bounds.push_back("max_area " + number_text(*mesh.max_area));
+  if (mesh.max_edge) bounds.push_back("max_edge " + number_text(*mesh.max_edge));
+  if (mesh.min_angle > 0) bounds.push_back("min_angle " + number_text(mesh.min_angle));
   std::cout << "mesh:        ";
   if (bounds.empty()) std::cout << "unrefined";
   for (std::size_t i = 0; i < bounds.size(); ++i) std::cout << (i ? ", " : "") << bounds[i];
@@ -105,20 +91,11 @@ void print_summary(const ab::Workspace& w, const ab::Triangulation& t, const ab:
 }
 
 int run_triangulate(const TriangulateOptions& options) {
-  ab::Workspace w;
-  try {
-    w = ab::load_world(options.world);
-  } catch (const ab::WorldError& e) {
-    throw UsageError(e.what());
-  }
-  const ab::MeshOptions mesh = mesh_options(w, options);
-  ab::TriangulationStats stats;
-  std::optional<ab::Triangulation> t;
-  try {
-    t.emplace(ab::triangulate(w, mesh, &stats));
-  } catch (const ab::TriangulationError& e) {
-    throw UsageError(options.world + ": " + e.what());
-  }
+  const std::shared_ptr<const planning::Scene> scene = load_scene(options.world, options.mesh);
+  const ab::Workspace& w = scene->world;
+  const ab::MeshOptions& mesh = scene->mesh;
+  const ab::TriangulationStats& stats = scene->stats;
+  const ab::Triangulation* t = &scene->triangulation;
   const ab::Fts fts(*t, w.initial);
   if (fts.num_components() > 1) {
     std::cerr << "tlmp: warning: " << options.world << ": the free space has " << fts.num_components()
@@ -153,12 +130,10 @@ int run_triangulate(const TriangulateOptions& options) {
 
 void register_triangulate_command(CLI::App& app, int& status) {
   auto options = std::make_shared<TriangulateOptions>();
-  CLI::App* command = app.add_subcommand(
-      "triangulate", "triangulate a world and build its finite transition system (FTS)");
+  CLI::App* command = app.add_subcommand("triangulate", "triangulate a world into its transition system");
+  command->footer(wrapped("The triangulation of the free space that respects every region, and its FTS (Definition 2)."));
   command->add_option("WORLD", options->world, "world file (JSON)")->required();
-  command->add_option("--max-area", options->max_area, "refine until no triangle is larger (overrides the world's mesh.max_area)");
-  command->add_option("--max-edge", options->max_edge, "refine until no edge is longer (overrides mesh.max_edge)");
-  command->add_option("--min-angle", options->min_angle, "minimum angle in degrees, at most 30 (overrides mesh.min_angle)");
+  add_mesh_options(*command, options->mesh);
   command->add_option("--svg", options->svg, "draw the world and its triangles to FILE");
   command->add_flag("--ids", options->ids, "write the triangle ids in the SVG");
   command->add_flag("--json", options->json,

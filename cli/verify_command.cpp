@@ -41,14 +41,6 @@ struct VerifyArgs {
   bool json = false;
 };
 
-/// Six significant digits, as the failure's explanation writes times.
-std::string number_text(double v) {
-  if (std::isinf(v)) return v > 0 ? "∞" : "-∞";
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6).ptr;
-  return std::string(buffer, end);
-}
-
 ve::BoundaryConvention boundary_convention(const std::string& name) {
   if (name == "closed") return ve::BoundaryConvention::Closed;
   if (name == "entered") return ve::BoundaryConvention::Entered;
@@ -191,10 +183,12 @@ int run_verify(const VerifyArgs& args) {
 void register_verify_command(CLI::App& app, int& status) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* command = app.add_subcommand(
-      "verify",
-      "check a trajectory (TRAJ.json of simulate --out, or {\"samples\": [[t, x, y], ...]}) against a formula "
-      "by the continuous semantics (Sec. IV-B) on its exact observation signal, with the earliest failure "
-      "and the spatial robustness; exit 0 when satisfied, 1 when violated");
+      "verify", "check a trajectory by the continuous semantics");
+  command->footer(wrapped(
+      "Checks a trajectory (TRAJ.json of simulate --out, or {\"samples\": [[t, x, y], ...]}) "
+      "against FORMULA by the continuous semantics (Sec. IV-B) on its exact observation signal, "
+      "with the earliest failure and the spatial robustness. Exit 0 when satisfied, 1 when "
+      "violated."));
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
   command->add_option("FORMULA", args->formula, "LTL formula without X over the world's region names")->required();
   command->add_option("TRAJ", args->trajectory, "trajectory file (JSON)")->required();

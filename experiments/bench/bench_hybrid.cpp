@@ -1,12 +1,14 @@
-// Hybrid-module benchmark (issue 6, item 9): simulated crossings per second of the closed loop,
-// and replanning latency through the feedback policy against a fresh search, on the paper's
-// Example 1 world and on the same world refined to about 10^5 triangles. Prints Markdown tables;
+// Hybrid-module benchmark: simulated crossings per second of the closed loop, and replanning
+// latency through the feedback policy against a fresh search, on a world (the paper's Example 1
+// by default) and on the same world refined to about 10^5 triangles. Prints Markdown tables;
 // --csv also writes one CSV row per world for experiments/run-all and plot.
-//   bench_hybrid [--world PATH] [--triangles N] [--replans K] [--quick] [--csv FILE]
+//   bench_hybrid [--world PATH] [--formula F] [--triangles N] [--replans K] [--quick] [--csv FILE]
 #include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <memory>
 #include <iostream>
 #include <optional>
 #include <random>
@@ -17,10 +19,11 @@
 
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
-#include "tlmp/automata/translate.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
 #include "tlmp/logic/parse.hpp"
+#include "tlmp/logic/print.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 
 #include "csv.hpp"
 
@@ -45,6 +48,7 @@ double median(std::vector<double> v) {
 
 constexpr std::string_view kUsage = R"(usage: bench_hybrid [options]
   --world PATH     the world (default: experiments/worlds/example1.json)
+  --formula F      the specification (default: F area1 & F area2 & F area3 & F area4)
   --triangles N    triangles of the refined world (default 100000)
   --replans K      random points probed for replanning (default 200)
   --quick          CI smoke run (a few seconds): --triangles 10000 --replans 50 unless given
@@ -58,6 +62,7 @@ constexpr std::size_t kQuickReplans = 50;
 
 struct Options {
   std::string world = TLMP_WORLDS_DIR "/example1.json";
+  std::string formula = "F area1 & F area2 & F area3 & F area4";
   std::size_t triangles = 100'000;
   std::size_t replans = 200;
   std::optional<std::string> csv;
@@ -82,6 +87,7 @@ Options parse_options(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--world") o.world = value();
+    else if (arg == "--formula") o.formula = value();
     else if (arg == "--triangles") triangles = parse_count(arg, value());
     else if (arg == "--replans") replans = parse_count(arg, value());
     else if (arg == "--quick") quick = true;
@@ -119,15 +125,20 @@ std::vector<ab::Point> random_points(const ab::Triangulation& t, std::size_t n, 
   return points;
 }
 
-void run_world(const std::string& name, const ab::Workspace& w, const ab::MeshOptions& mesh,
-               const std::string& formula, std::size_t replans, CsvFile* csv) {
-  const ab::Triangulation t = ab::triangulate(w, mesh);
-  const auto phi = tlmp::logic::parse_formula_or_throw(formula);
-  const auto b = tlmp::automata::translate(phi, pl::translate_options_for(t, phi));
-  const ab::Point x0 = *w.initial;
-  auto start = Clock::now();
-  const pl::Planner planner(t, b, x0);
-  const double seconds_planner = seconds_since(start);
+/// Product + search of a task (the Planner's part of Algorithm 1), in seconds.
+double planner_seconds(const pl::Task& task) {
+  return task.plan().stats.seconds_product + task.plan().stats.seconds_search;
+}
+
+void run_world(const std::string& name, const std::shared_ptr<const pl::Scene>& scene,
+               tlmp::logic::Formula phi, std::size_t replans, CsvFile* csv) {
+  const pl::Task task(scene, phi);
+  const ab::Triangulation& t = task.triangulation();
+  const tlmp::automata::Buchi& b = task.automaton();
+  const pl::Planner& planner = task.planner();
+  const ab::Point x0 = task.start();
+  const double seconds_planner = planner_seconds(task);
+  Clock::time_point start;
 
   // Crossings per second: event-driven closed loop with 3 teleports over 5 seeds.
   std::size_t crossings = 0;
@@ -163,9 +174,9 @@ void run_world(const std::string& name, const ab::Workspace& w, const ab::MeshOp
     const pl::Plan replanned = planner.replan(x, *s);
     policy_ms.push_back(1e3 * seconds_since(start));
     if (fresh_ms.size() < 20) {  // a fresh search costs a whole product: sample fewer
-      start = Clock::now();
-      const pl::Planner fresh(t, b, x);
-      fresh_ms.push_back(1e3 * seconds_since(start));
+      pl::TaskOptions from_x;
+      from_x.start = x;
+      fresh_ms.push_back(1e3 * planner_seconds(pl::Task(scene, phi, from_x)));
     }
     if (!replanned.satisfiable) std::cerr << "bench_hybrid: a replan from a live state failed\n";
   }
@@ -188,24 +199,26 @@ int main(int argc, char** argv) {
     const Options o = parse_options(argc, argv);
     std::optional<CsvFile> csv = tlmp::bench::open_csv(
         o.csv, {"world", "triangles", "crossings_per_second", "next_step_ns", "replan_policy_ms", "replan_fresh_ms"});
-    const ab::Workspace w = ab::load_world(o.world);
-    if (!w.initial) throw std::invalid_argument(o.world + ": the world has no initial point");
-    const std::string formula = "F area1 & F area2 & F area3 & F area4";
-    std::cout << "## Closed loop and replanning: " << formula << "\n\n"
+    const tlmp::logic::Formula phi = tlmp::logic::parse_formula_or_throw(o.formula);
+    const auto coarse = std::make_shared<const pl::Scene>(pl::load_scene(o.world));
+    const std::string name = std::filesystem::path(o.world).stem().string();
+    std::cout << "## Closed loop and replanning: " << tlmp::logic::to_string(phi) << " on " << o.world
+              << "\n\n"
               << "Crossings per second: event-driven closed loop, K = 3 teleports, seeds 1..5. "
                  "Replanning: medians over random points of the free space (policy lookup "
-                 "next_step, Planner::replan through the policy, a fresh Planner from the point).\n\n"
+                 "next_step, Planner::replan through the policy, a fresh product and search from "
+                 "the point).\n\n"
               << "| world | triangles | Büchi states | product states | planner ms | crossings | "
                  "crossings/s | next_step ns | replan (policy) ms | fresh search ms |\n"
               << "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
-    run_world("example1", w, w.mesh, formula, o.replans, csv ? &*csv : nullptr);
+    run_world(name, coarse, phi, o.replans, csv ? &*csv : nullptr);
     // The same world refined: triangles ≈ 1.25 × free area / max_area (make_world's rule).
     double free_area = 0;
-    const ab::Triangulation coarse = ab::triangulate(w, w.mesh);
-    for (const ab::Triangle& tri : coarse.triangles()) free_area += tri.area;
-    ab::MeshOptions fine = w.mesh;
+    for (const ab::Triangle& tri : coarse->triangulation.triangles()) free_area += tri.area;
+    pl::MeshOverrides fine;
     fine.max_area = 1.25 * free_area / static_cast<double>(o.triangles);
-    run_world("example1 refined", w, fine, formula, o.replans, csv ? &*csv : nullptr);
+    const auto refined = std::make_shared<const pl::Scene>(pl::make_scene(coarse->world, fine, o.world));
+    run_world(name + " refined", refined, phi, o.replans, csv ? &*csv : nullptr);
   } catch (const std::exception& e) {
     std::cerr << "bench_hybrid: error: " << e.what() << '\n';
     return 2;

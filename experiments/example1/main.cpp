@@ -4,9 +4,10 @@
 // controller (Algorithm 3) with event-driven supervision, with sampled supervision whose
 // interval is long enough to miss transitions (as in Fig. 1), and against the adversary of
 // Definition 1 (K = 3 random teleports) over many seeds. Prints Markdown tables beside the
-// paper's figures and writes the Fig.-1-like picture and the trajectories.
+// paper's figures and writes the Fig.-1-like picture and the trajectories. Another world or
+// formula runs the same study; the paper's column then stays empty.
 //
-//   example1 [--world PATH] [--out-dir DIR] [--seeds N] [--sample-dt DT]
+//   example1 [--world PATH] [--formula F] [--out-dir DIR] [--seeds N] [--sample-dt DT]
 
 #include <chrono>
 #include <cmath>
@@ -26,19 +27,18 @@
 #include "tlmp/abstraction/svg.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
-#include "tlmp/automata/translate.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
 #include "tlmp/logic/parse.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/semantics.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 #include "tlmp/verify/continuous.hpp"
 #include "tlmp/verify/trajectory.hpp"
 
 namespace {
 
 namespace ab = tlmp::abstraction;
-namespace au = tlmp::automata;
 namespace hy = tlmp::hybrid;
 namespace lo = tlmp::logic;
 namespace pl = tlmp::planning;
@@ -49,6 +49,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::string_view kFormula = "F area1 & F area2 & F area3 & F area4";
 constexpr std::string_view kUsage = R"(usage: example1 [options]
   --world PATH      the world (default: experiments/worlds/example1.json of the source tree)
+  --formula F       the specification (default: F area1 & F area2 & F area3 & F area4)
   --out-dir DIR     where example1.svg and the trajectories go (default: ./example1-out)
   --seeds N         teleport runs (K = 3 random teleports) summarised over seeds 1..N (default 20)
   --sample-dt DT    the sampled supervisor's interval, long enough to miss transitions (default 1)
@@ -63,6 +64,7 @@ constexpr std::size_t kTeleports = 3;
 
 struct Options {
   std::string world = TLMP_EXAMPLE1_WORLD;
+  std::string formula = std::string(kFormula);
   std::string out_dir = "example1-out";
   std::size_t seeds = 20;
   double sample_dt = 1.0;
@@ -95,6 +97,8 @@ Options parse_options(int argc, char** argv) {
       std::exit(0);
     } else if (arg == "--world") {
       o.world = value();
+    } else if (arg == "--formula") {
+      o.formula = value();
     } else if (arg == "--out-dir") {
       o.out_dir = value();
     } else if (arg == "--seeds") {
@@ -129,35 +133,27 @@ void write_file(const fs::path& path, const std::string& text) {
 
 /// The triangles a run entered, start first (transitions are in time order).
 
+/// The task of Algorithm 1 on the world and formula, and whether they are the paper's.
 struct Setup {
-  ab::Workspace world;
-  std::optional<ab::Triangulation> t;
-  lo::Formula phi;
-  std::optional<au::Buchi> b;
-  std::optional<pl::Planner> planner;
-  ab::Point x0 = ab::Point::Zero();
-  double seconds_triangulate = 0, seconds_translate = 0;
+  pl::Task task;
+  bool paper_example = false;
+  const ab::Workspace& world() const { return task.scene().world; }
+  const ab::Triangulation& t() const { return task.triangulation(); }
+  lo::Formula phi() const { return task.formula(); }
+  ab::Point x0() const { return task.start(); }
 };
 
 Setup set_up(const Options& o) {
-  Setup s{ab::load_world(o.world), std::nullopt, lo::parse_formula_or_throw(kFormula), std::nullopt,
-          std::nullopt};
-  if (!s.world.initial) throw std::runtime_error(o.world + ": the world has no initial point");
-  s.x0 = *s.world.initial;
-  auto start = Clock::now();
-  s.t.emplace(ab::triangulate(s.world, s.world.mesh));
-  s.seconds_triangulate = seconds_since(start);
-  start = Clock::now();
-  s.b.emplace(au::translate(s.phi, pl::translate_options_for(*s.t, s.phi)));
-  s.seconds_translate = seconds_since(start);
-  s.planner.emplace(*s.t, *s.b, s.x0);
-  return s;
+  const lo::Formula phi = lo::parse_formula_or_throw(o.formula);
+  const bool paper_example = fs::weakly_canonical(o.world) == fs::weakly_canonical(TLMP_EXAMPLE1_WORLD) &&
+                             phi == lo::parse_formula_or_throw(kFormula);
+  return Setup{pl::load_task(o.world, phi), paper_example};
 }
 
 /// The continuous verdict of a run's trajectory (verify module, paper Sec. IV-B): regions as
 /// closed sets, with the robustness degree.
 ve::Verdict continuous_verdict(const Setup& s, const hy::ExecutionResult& r) {
-  return ve::verify_trajectory(s.world, s.phi, ve::timed_path(r.trajectory));
+  return ve::verify_trajectory(s.world(), s.phi(), ve::timed_path(r.trajectory));
 }
 
 void print_run_line(const Setup& s, const std::string& name, const hy::ExecutionResult& r) {
@@ -165,7 +161,7 @@ void print_run_line(const Setup& s, const std::string& name, const hy::Execution
   std::cout << "| " << name << " | " << (r.accepted ? "yes" : "no") << " | " << r.crossings << " | "
             << r.trajectory.teleports.size() << " | " << r.missed_transitions << " | " << r.divergences
             << " | " << r.trajectory.replans.size() << " | "
-            << (lo::evaluate(s.phi, r.observed_word) ? "yes" : "no") << " | "
+            << (lo::evaluate(s.phi(), r.observed_word) ? "yes" : "no") << " | "
             << (v.satisfied ? "yes" : "no") << " (ρ = " << fixed(v.robustness.value_or(0), 3) << ") | "
             << fixed(r.trajectory.samples.empty() ? 0 : r.trajectory.samples.back().t, 1) << " | "
             << fixed(1000 * r.seconds, 1) << " |\n";
@@ -183,10 +179,10 @@ bool print_seed_summary(const Setup& s, const std::string& name, const hy::Execu
     hy::AdversaryOptions a;
     a.teleports = kTeleports;
     a.seed = seed;
-    const hy::ExecutionResult r = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, options, a);
+    const hy::ExecutionResult r = hy::run_closed_loop(s.t(), s.task.automaton(), s.task.planner(), s.x0(), options, a);
     const ve::Verdict v = continuous_verdict(s, r);
     accepted += r.accepted ? 1 : 0;
-    satisfied += lo::evaluate(s.phi, r.observed_word) ? 1 : 0;
+    satisfied += lo::evaluate(s.phi(), r.observed_word) ? 1 : 0;
     continuous += v.satisfied ? 1 : 0;
     min_rho = std::min(min_rho, v.robustness.value_or(0));
     teleports += r.trajectory.teleports.size();
@@ -209,7 +205,7 @@ int main(int argc, char** argv) {
   const Options o = parse_options(argc, argv);
   try {
     const Setup s = set_up(o);
-    const pl::Plan& plan = s.planner->plan();
+    const pl::Plan& plan = s.task.plan();
     if (!plan.satisfiable) {
       std::cerr << "example1: no plan: " << (plan.diagnosis ? plan.diagnosis->message : "") << '\n';
       return 1;
@@ -218,7 +214,7 @@ int main(int argc, char** argv) {
     fs::create_directories(o.out_dir);
 
     // Event-driven supervision: the nominal closed loop (no divergence, no replan).
-    const hy::ExecutionResult event = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0);
+    const hy::ExecutionResult event = hy::run_closed_loop(s.t(), s.task.automaton(), s.task.planner(), s.x0());
     // Sampled supervision with a long interval, as in Fig. 1.
     hy::ExecutionOptions sampled_options;
     sampled_options.mode = hy::SupervisionMode::Sampled;
@@ -226,33 +222,38 @@ int main(int argc, char** argv) {
     // Much longer intervals can make the sampled loop circle without progress (docs/hybrid.md):
     // stop such a run early rather than after the default 10000 replans.
     sampled_options.max_replans = 2000;
-    const hy::ExecutionResult sampled = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, sampled_options);
+    const hy::ExecutionResult sampled = hy::run_closed_loop(s.t(), s.task.automaton(), s.task.planner(), s.x0(), sampled_options);
     // One adversarial run for the picture.
     hy::AdversaryOptions adversary;
     adversary.teleports = kTeleports;
     adversary.seed = 1;
-    const hy::ExecutionResult teleported = hy::run_closed_loop(*s.t, *s.b, *s.planner, s.x0, {}, adversary);
+    const hy::ExecutionResult teleported = hy::run_closed_loop(s.t(), s.task.automaton(), s.task.planner(), s.x0(), {}, adversary);
 
-    const std::string formula = lo::to_string(s.phi);
+    const std::string formula = lo::to_string(s.phi());
     const auto write_run = [&](const std::string& stem, const hy::ExecutionResult& r) {
       write_file(fs::path(o.out_dir) / (stem + ".json"), hy::trajectory_json(r, plan, o.world, formula));
       write_file(fs::path(o.out_dir) / (stem + ".svg"),
-                 ab::draw_svg(s.world, &*s.t, ab::SvgOptions{}, hy::trajectory_overlays(r)));
+                 ab::draw_svg(s.world(), &s.t(), ab::SvgOptions{}, hy::trajectory_overlays(r)));
     };
     write_run("example1", sampled);
     write_run("example1-event", event);
     write_run("example1-teleports", teleported);
 
-    std::cout << "# Example 1 (Fainekos, Kress-Gazit & Pappas 2005, Sec. VII)\n\n"
-              << "world `" << o.world << "`, φ = `" << formula << "`, start (" << s.x0.x() << ", "
-              << s.x0.y() << ")\n\n"
+    // The paper's figures belong to its world and formula only.
+    const auto paper = [&](auto figure) {
+      return s.paper_example ? std::to_string(figure) : std::string("—");
+    };
+    std::cout << (s.paper_example ? "# Example 1 (Fainekos, Kress-Gazit & Pappas 2005, Sec. VII)\n\n"
+                                  : "# The Example 1 study on another task\n\n")
+              << "world `" << o.world << "`, φ = `" << formula << "`, start (" << s.x0().x() << ", "
+              << s.x0().y() << ")\n\n"
               << "| quantity | paper | tlmp |\n|---|---|---|\n"
-              << "| triangles (FTS states) | " << kPaperTriangles << " | " << stats.triangles << " |\n"
-              << "| Büchi states | " << kPaperBuchiStates << " | " << stats.buchi_states << " |\n"
-              << "| product states | " << kPaperProductStates << " | " << stats.product_states
+              << "| triangles (FTS states) | " << paper(kPaperTriangles) << " | " << stats.triangles << " |\n"
+              << "| Büchi states | " << paper(kPaperBuchiStates) << " | " << stats.buchi_states << " |\n"
+              << "| product states | " << paper(kPaperProductStates) << " | " << stats.product_states
               << " reachable |\n"
               << "| product states, the paper's count \\|Q\\|·\\|S\\| + \\|S0\\| | "
-              << kPaperProductStates << " | " << stats.full_product_states << " |\n"
+              << paper(kPaperProductStates) << " | " << stats.full_product_states << " |\n"
               << "| plan (hops) | — | " << plan.prefix.size() << " steps, "
               << (plan.halts ? "halts" : "cycles") << " |\n"
               << "| divergences, sampled run (dt = " << o.sample_dt << " s) | circled in Fig. 1 | "
@@ -261,8 +262,8 @@ int main(int argc, char** argv) {
               << " |\n"
               << "| missed transitions, sampled run | \"many\" | " << sampled.missed_transitions << " |\n"
               << "| completes φ | yes | " << (sampled.accepted ? "yes" : "no") << " |\n\n"
-              << "Times: triangulation " << fixed(1000 * s.seconds_triangulate, 1) << " ms, translation "
-              << fixed(1000 * s.seconds_translate, 1) << " ms, product "
+              << "Times: triangulation " << fixed(1000 * s.task.seconds().triangulate, 1) << " ms, translation "
+              << fixed(1000 * s.task.seconds().translate, 1) << " ms, product "
               << fixed(1000 * stats.seconds_product, 1) << " ms, search "
               << fixed(1000 * stats.seconds_search, 1) << " ms.\n\n";
 

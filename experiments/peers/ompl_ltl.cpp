@@ -1,6 +1,6 @@
 // ompl_ltl: OMPL's LTL planner (ompl::control::LTLPlanner, Debian libompl-dev 1.5) side by side
-// with tlmp on the same worlds, the same cells and the same co-safe specifications (issue 8,
-// item 3; docs/peers-ompl.md).
+// with tlmp on the same worlds, the same cells and the same co-safe specifications
+// (docs/peers-ompl.md).
 //
 //   ompl_ltl [--world FILE]... [--seeds N] [--time-limit S] [--csv FILE]
 //            [--specs coverage,sequence] [--n K] [--cost hops|length] [--step DT] [--max-steps M]
@@ -59,12 +59,12 @@
 
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
-#include "tlmp/automata/translate.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
 #include "tlmp/logic/formula.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/semantics.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 
 namespace {
 
@@ -450,7 +450,8 @@ double polyline_length(const std::vector<ab::Point>& points) {
 
 struct Task {
   std::string world_name;
-  const ab::Triangulation* t = nullptr;
+  std::shared_ptr<const pl::Scene> scene;  ///< the world and Δ, shared by the world's tasks
+  const ab::Triangulation* t = nullptr;    ///< &scene->triangulation
   ab::Point x0 = ab::Point::Zero();
   Spec spec = Spec::Coverage;
   std::vector<std::uint32_t> regions;  ///< tlmp region index of proposition i
@@ -492,12 +493,14 @@ struct TlmpRun {
 TlmpRun run_tlmp(const Task& task, pl::CostModel cost) {
   TlmpRun r;
   const auto start = Clock::now();
-  const au::Buchi b = au::translate(task.phi, pl::translate_options_for(*task.t, task.phi));
-  pl::PlanOptions options;
-  options.cost = cost;
-  const pl::Planner planner(*task.t, b, task.x0, options);
+  pl::TaskOptions options;
+  options.plan.cost = cost;
+  options.start = task.x0;
+  const pl::Task planned(task.scene, task.phi, options);
   r.seconds_plan = seconds_since(start);
-  const pl::Plan& plan = planner.plan();
+  const au::Buchi& b = planned.automaton();
+  const pl::Planner& planner = planned.planner();
+  const pl::Plan& plan = planned.plan();
   r.buchi_states = b.num_states();
   r.product_states = plan.stats.product_states;
   r.planned = plan.satisfiable;
@@ -814,18 +817,17 @@ void print_tables(const std::vector<TaskResult>& results, const Options& o) {
 
 struct World {
   std::string name;
-  ab::Workspace w;
-  std::unique_ptr<ab::Triangulation> t;
+  std::shared_ptr<const pl::Scene> scene;
+  const ab::Triangulation* t = nullptr;  ///< &scene->triangulation
   double seconds_triangulate = 0;
 };
 
 World load(const std::string& file) {
-  World world{std::filesystem::path(file).stem().string(), ab::load_world(file), nullptr, 0};
-  if (!world.w.initial) throw std::runtime_error(file + ": the world has no initial point");
-  const auto start = Clock::now();
-  world.t = std::make_unique<ab::Triangulation>(ab::triangulate(world.w, world.w.mesh));
-  world.seconds_triangulate = seconds_since(start);
-  return world;
+  auto scene = std::make_shared<const pl::Scene>(pl::load_scene(file));
+  if (!scene->world.initial) throw std::runtime_error(file + ": the world has no initial point");
+  const ab::Triangulation* t = &scene->triangulation;
+  const double seconds = scene->stats.seconds_total;
+  return World{std::filesystem::path(file).stem().string(), std::move(scene), t, seconds};
 }
 
 }  // namespace
@@ -880,8 +882,9 @@ int main(int argc, char** argv) {
       for (const Spec spec : o.specs) {
         auto task = std::make_unique<Task>();
         task->world_name = world.name;
-        task->t = world.t.get();
-        task->x0 = *world.w.initial;
+        task->scene = world.scene;
+        task->t = world.t;
+        task->x0 = *world.scene->world.initial;
         task->spec = spec;
         task->regions = regions_used;
         task->props = names;

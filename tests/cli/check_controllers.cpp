@@ -127,6 +127,16 @@ TEST_CASE("the paper's formula: only the plan's controllers, each with a certifi
   CHECK_THAT(text.out, Catch::Matchers::Contains("the plan (" + j["controllers"].dump() + " controllers)"));
 }
 
+TEST_CASE("the mesh options certify the controllers of the refined mesh plan uses") {
+  const json coarse = check_json({example1(), "--no-numerical"});
+  const json fine = check_json({example1(), "--no-numerical", "--max-area", "0.2"});
+  CHECK(fine["triangles"].get<int>() > coarse["triangles"].get<int>());
+  const Run plan = tlmp({"plan", example1(), "F area2", "--max-area", "0.2", "--json"});
+  REQUIRE(plan.status == 0);
+  CHECK(fine["triangles"] == json::parse(plan.out)["triangles"]);
+  CHECK(fine["certified"] == true);
+}
+
 TEST_CASE("an unsatisfiable formula exits 1 with the diagnosis") {
   const Run r = tlmp({"check-controllers", example1(), "F area1 & G !area1"});
   CHECK(r.status == 1);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,6 +34,37 @@ TEST_CASE("version and help exit 0") {
     INFO(args.back() << " " << h.err);
     CHECK(h.status == 0);
     CHECK_THAT(h.out, Catch::Contains("Usage"));
+  }
+}
+
+/// Columns of a line of UTF-8 text (one per code point: the help texts use no wide characters).
+std::size_t columns(const std::string& line) {
+  std::size_t n = 0;
+  for (unsigned char c : line) n += (c & 0xC0) != 0x80 ? 1 : 0;
+  return n;
+}
+
+TEST_CASE("tlmp --help lists every command in one line of at most 80 columns") {
+  const Run h = tlmp({"--help"});
+  REQUIRE(h.status == 0);
+  std::istringstream lines(h.out);
+  std::size_t commands = 0;
+  bool in_commands = false;
+  for (std::string line; std::getline(lines, line);) {
+    INFO(line);
+    CHECK(columns(line) <= 80);
+    if (line.rfind("Subcommands:", 0) == 0) in_commands = true;
+    else if (in_commands && line.rfind("  ", 0) == 0) ++commands;
+  }
+  CHECK(commands == 9);
+  // The details are in each command's own help, wrapped as well.
+  for (const char* command : {"plan", "simulate", "verify", "check-controllers", "emptiness"}) {
+    const Run c = tlmp({command, "--help"});
+    std::string text = c.out;
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    INFO(command);
+    CHECK(c.status == 0);
+    CHECK_THAT(text, Catch::Contains("Exit 0"));
   }
 }
 

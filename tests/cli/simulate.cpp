@@ -218,6 +218,21 @@ TEST_CASE("bad input exits 2 with tlmp: error") {
   }
 }
 
+TEST_CASE("simulate runs on the mesh plan makes with the same options") {
+  // One Algorithm 1 for both commands: the refined mesh's task is the same task.
+  const json planned = [] {
+    const Run r = tlmp({"plan", example1(), "F area1 & F area3", "--max-area", "0.1", "--json"});
+    REQUIRE(r.status == 0);
+    return json::parse(r.out);
+  }();
+  const json simulated = simulate_json({example1(), "F area1 & F area3", "--max-area", "0.1"});
+  CHECK(simulated["triangles"] == planned["triangles"]);
+  CHECK(simulated["product_states"] == planned["product_states"]);
+  CHECK(simulated["triangles"].get<int>() > 100);
+  CHECK(simulated["accepted"] == true);
+  CHECK(tlmp({"simulate", example1(), "F area1", "--min-angle", "45"}).status == 2);
+}
+
 TEST_CASE("help lists the options") {
   const Run r = tlmp({"simulate", "--help"});
   CHECK(r.status == 0);
