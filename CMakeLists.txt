@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)  # Debug is for tests; benchmarks use Release
 option(TLMP_WERROR "Treat warnings as errors (the test build turns this on)" OFF)
 option(TLMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -18,6 +19,8 @@ option(TLMP_BUILD_BENCHMARKS "Build the Google Benchmark drivers in experiments/
 option(TLMP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # Every target of the project gets the same warning and sanitizer flags through this interface.
+# The targets link it as $<BUILD_INTERFACE:tlmp::options>: the flags (-Werror among them) are
+# the project's own and must not reach a program built against an installed tlmp.
 add_library(tlmp_options INTERFACE)
 add_library(tlmp::options ALIAS tlmp_options)
 target_compile_options(tlmp_options INTERFACE -Wall -Wextra -Wpedantic
@@ -30,9 +33,9 @@ if(TLMP_SANITIZE)
   target_link_options(tlmp_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Module DAG (../DESIGN.md): core <- logic <- {automata, abstraction} <- planning <- hybrid <- verify
-# <- cli (planning holds the product search of Sec. V between the two siblings and hybrid).
-# A module folder is added once it has code.
+# The module DAG (docs/design.md): core <- logic <- {automata, abstraction} <- planning <- hybrid
+# <- verify <- cli (planning holds the product search of Sec. V between the two siblings and
+# hybrid).
 add_subdirectory(core)
 add_subdirectory(logic)
 add_subdirectory(automata)
@@ -41,6 +44,7 @@ add_subdirectory(planning)
 add_subdirectory(hybrid)
 add_subdirectory(verify)
 add_subdirectory(cli)
+include(cmake/install.cmake)
 
 if(TLMP_BUILD_TESTS)
   enable_testing()
@@ -49,15 +53,11 @@ endif()
 if(TLMP_BUILD_BENCHMARKS)
   add_subdirectory(experiments/bench)
 endif()
-if(TARGET tlmp::abstraction)
-  add_subdirectory(experiments/make_world)
-endif()
-if(TARGET tlmp::verify)
-  add_subdirectory(experiments/example1)
-  add_subdirectory(experiments/campaign)
-endif()
+add_subdirectory(experiments/make_world)
+add_subdirectory(experiments/example1)
+add_subdirectory(experiments/campaign)
 add_subdirectory(experiments/plot)
-if(TLMP_BUILD_BENCHMARKS AND TARGET tlmp::hybrid)
+if(TLMP_BUILD_BENCHMARKS)
   add_subdirectory(experiments/peers)  # builds nothing unless OMPL is installed
 endif()
 if(TLMP_BUILD_FUZZERS)

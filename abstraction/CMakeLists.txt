@@ -3,15 +3,18 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-file(GLOB tlmp_abstraction_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT tlmp_abstraction_sources)
-  return()  # the module is being written
-endif()
+file(GLOB_RECURSE tlmp_abstraction_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tlmp_abstraction ${tlmp_abstraction_sources})
 add_library(tlmp::abstraction ALIAS tlmp_abstraction)
-target_include_directories(tlmp_abstraction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(tlmp_abstraction PROPERTIES EXPORT_NAME abstraction)
+target_include_directories(tlmp_abstraction PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# CGAL links GMP and MPFR (exact constructions), so a program linking the static library needs
+# it (tlmpConfig.cmake finds it); nlohmann-json and the JSON DOM are header-only and stay out
+# of the installed link interface.
 target_link_libraries(tlmp_abstraction PUBLIC tlmp::logic tlmp::core Eigen3::Eigen
-                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::json_dom tlmp::options)
+                      PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                              $<BUILD_INTERFACE:tlmp::json_dom> $<BUILD_INTERFACE:tlmp::options>)
 target_compile_features(tlmp_abstraction PUBLIC cxx_std_20)
 # CGAL's assertions stay on in Release (CGAL_DEBUG overrides NDEBUG): on some inputs Mesh_2
 # fails an assertion (docs/abstraction.md), which triangulate reports as a TriangulationError;

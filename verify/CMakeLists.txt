@@ -4,15 +4,17 @@
 # intersection of the trajectory with the region boundaries), SUNDIALS only through tlmp::hybrid.
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-file(GLOB tlmp_verify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT tlmp_verify_sources OR NOT TARGET tlmp::hybrid)
-  return()  # the module is being written
-endif()
+file(GLOB_RECURSE tlmp_verify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tlmp_verify ${tlmp_verify_sources})
 add_library(tlmp::verify ALIAS tlmp_verify)
-target_include_directories(tlmp_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(tlmp_verify PROPERTIES EXPORT_NAME verify)
+target_include_directories(tlmp_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# As in tlmp::abstraction: CGAL stays in the installed link interface, the header-only JSON
+# libraries do not.
 target_link_libraries(tlmp_verify PUBLIC tlmp::hybrid tlmp::planning tlmp::abstraction
                       tlmp::automata tlmp::logic tlmp::core
-                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::json_dom tlmp::options)
+                      PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                              $<BUILD_INTERFACE:tlmp::json_dom> $<BUILD_INTERFACE:tlmp::options>)
 target_compile_features(tlmp_verify PUBLIC cxx_std_20)
 target_compile_definitions(tlmp_verify PRIVATE CGAL_DEBUG)  # as tlmp::abstraction (see there)
