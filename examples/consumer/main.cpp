@@ -1,6 +1,7 @@
 // Plans the paper's Example 1 (or any world and LTL₋X formula) with the installed tlmp
-// libraries: parse φ, load and triangulate the world (Sec. III), translate φ into a Büchi
-// automaton (Sec. IV), and search the product D' × B for an optimal plan (Sec. V).
+// libraries: parse φ, then planning::load_task runs Algorithm 1 — load and triangulate the
+// world (Sec. III), translate φ into a Büchi automaton (Sec. IV), and search the product
+// D' × B for an optimal plan (Sec. V).
 //   plan_example [WORLD.json [FORMULA]]
 // Exit status: 0 with a plan, 1 when none exists, 2 for bad input.
 #include <exception>
@@ -8,13 +9,9 @@
 #include <string>
 #include <variant>
 
-#include "tlmp/abstraction/triangulation.hpp"
-#include "tlmp/abstraction/workspace.hpp"
-#include "tlmp/automata/translate.hpp"
 #include "tlmp/logic/parse.hpp"
-#include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 
-namespace ab = tlmp::abstraction;
 namespace pl = tlmp::planning;
 
 int main(int argc, char** argv) {
@@ -28,15 +25,9 @@ int main(int argc, char** argv) {
     }
     const tlmp::logic::Formula phi = std::get<tlmp::logic::Formula>(parsed);
 
-    const ab::Workspace w = ab::load_world(world_file);
-    if (!w.initial) {
-      std::cerr << world_file << ": the world has no initial point\n";
-      return 2;
-    }
-    const ab::Triangulation t = ab::triangulate(w, w.mesh);
-    const tlmp::automata::Buchi b = tlmp::automata::translate(phi, pl::translate_options_for(t, phi));
-    const pl::Planner planner(t, b, *w.initial);
-    const pl::Plan& plan = planner.plan();
+    const pl::Task task = pl::load_task(world_file, phi);
+    for (const std::string& warning : task.warnings()) std::cerr << "warning: " << warning << '\n';
+    const pl::Plan& plan = task.plan();
 
     if (!plan.satisfiable) {
       std::cout << "no plan: " << (plan.diagnosis ? plan.diagnosis->message : "") << '\n';
@@ -46,9 +37,15 @@ int main(int argc, char** argv) {
               << "  cost:  " << plan.cost << '\n'
               << "  steps: " << plan.prefix.size() + plan.cycle.size() << " (prefix "
               << plan.prefix.size() << ", cycle " << plan.cycle.size() << ")\n"
-              << "  halts: " << (plan.halts ? "yes" : "no") << '\n';
+              << "  halts: " << (plan.halts ? "yes" : "no") << '\n'
+              << "  sizes: " << task.triangulation().num_triangles() << " triangles, "
+              << task.automaton().num_states() << " Büchi states, " << plan.stats.product_states
+              << " product states\n";
     return 0;
-  } catch (const std::exception& e) {
+  } catch (const pl::TaskError& e) {  // the world, the mesh, the start point or φ
+    std::cerr << "plan_example: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {  // a limit of translation, product or search
     std::cerr << "plan_example: error: " << e.what() << '\n';
     return 2;
   }
