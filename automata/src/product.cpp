@@ -35,7 +35,8 @@ std::uint32_t intern_letter(LetteredSystem& s, const Buchi& b,
 
 namespace {
 
-constexpr std::uint32_t kNone = Product::kNone;
+/// No state, no row (32-bit ids: products stop short of it).
+constexpr std::uint32_t kNone = ~std::uint32_t{0};
 
 /// The pair index keys (q, s) by 32-bit integers (PairIndex).
 constexpr std::uint64_t kMaxKeys = std::uint64_t{1} << 32;
@@ -352,7 +353,7 @@ class ProductBuilder {
       a_.graph.offsets[++p] = static_cast<std::uint32_t>(target - targets);
     };
     for (const std::uint32_t s0 : start_buchi_) {
-      a_.initial.push_back(p);
+      a_.initial.push_back(ProductStateId(p));
       add(Product::kStart, s0, start_row());
     }
     for (std::size_t w = 0; w < pairs.bits.size(); ++w) {
@@ -405,7 +406,7 @@ std::size_t Product::num_halting() const {
   return static_cast<std::size_t>(std::ranges::count(halting, true));
 }
 
-std::optional<std::uint32_t> Product::find(std::uint32_t q, StateId s) const {
+std::optional<ProductStateId> Product::find(std::uint32_t q, StateId s) const {
   if (q >= system_states || s.index() >= buchi_states) {
     throw std::out_of_range("Product::find: (" + std::to_string(q) + ", " +
                             std::to_string(s.value()) + ") is not a pair of a system state (< " +
@@ -414,7 +415,7 @@ std::optional<std::uint32_t> Product::find(std::uint32_t q, StateId s) const {
   }
   const std::uint64_t key = PairIndex::key(q, s.value(), pairs.shift);
   if (!pairs.contains(key)) return std::nullopt;
-  return pairs.id(key);
+  return ProductStateId(pairs.id(key));
 }
 
 std::size_t Product::memory_bytes() const {

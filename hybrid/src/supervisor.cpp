@@ -519,7 +519,7 @@ class Execution {
       if (state >= a.system_states) continue;
       const auto p = a.find(state, s);
       if (!p || !policy.can_accept(*p)) continue;
-      if (!best || policy.cost[*p] < *best) best = policy.cost[*p];
+      if (!best || policy.cost[p->index()] < *best) best = policy.cost[p->index()];
     }
     return best;
   }

@@ -111,10 +111,13 @@ std::optional<Witness> complete_system_witness(const au::Buchi& b,
   const auto lasso = au::best_lasso(a, s, policy);
   if (!lasso) return std::nullopt;
   Witness w;
-  for (std::uint32_t p : lasso->prefix) {
-    if (a.system[p] != au::Product::kStart) w.prefix.push_back(names_of(b, letters[a.system[p]]));
+  for (const au::ProductStateId p : lasso->prefix) {
+    const std::uint32_t q = a.system[p.index()];
+    if (q != au::Product::kStart) w.prefix.push_back(names_of(b, letters[q]));
   }
-  for (std::uint32_t p : lasso->cycle) w.cycle.push_back(names_of(b, letters[a.system[p]]));
+  for (const au::ProductStateId p : lasso->cycle) {
+    w.cycle.push_back(names_of(b, letters[a.system[p.index()]]));
+  }
   w.halts = lasso->halts;
   return w;
 }

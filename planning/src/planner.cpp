@@ -111,7 +111,7 @@ Search run_search(const ab::Triangulation& t, const au::Buchi& b, const ab::Poin
 }
 
 std::size_t policy_bytes(const au::Policy& policy) {
-  return policy.next.capacity() * sizeof(std::uint32_t) +
+  return policy.next.capacity() * sizeof(au::ProductStateId) +
          policy.cost.capacity() * sizeof(double) +
          policy.own_cycle_cost.capacity() * sizeof(double);
 }
@@ -145,11 +145,11 @@ Plan plan_of_steps(const ab::Triangulation& t, CostModel cost, const au::Product
   plan.cost = lasso.cost;
   plan.prefix_cost = lasso.prefix_cost;
   plan.cycle_cost = lasso.cycle_cost;
-  auto step_at = [&](std::uint32_t p, std::optional<ab::TriangleId> previous) {
-    const std::uint32_t state = a.system[p];
+  auto step_at = [&](au::ProductStateId p, std::optional<ab::TriangleId> previous) {
+    const std::uint32_t state = a.system[p.index()];
     PlanStep step;
     step.triangle = triangle_of(t, cost, state);
-    step.buchi = au::StateId(a.buchi[p]);
+    step.buchi = au::StateId(a.buchi[p.index()]);
     if (cost == CostModel::Length) {
       step.point = detail::crossing_entry_point(t, state, start);
     } else {
@@ -158,9 +158,9 @@ Plan plan_of_steps(const ab::Triangulation& t, CostModel cost, const au::Product
     return step;
   };
   std::optional<ab::TriangleId> previous;
-  std::optional<std::uint32_t> last;
-  for (std::uint32_t p : lasso.prefix) {
-    if (a.system[p] == au::Product::kStart) continue;
+  std::optional<au::ProductStateId> last;
+  for (const au::ProductStateId p : lasso.prefix) {
+    if (a.system[p.index()] == au::Product::kStart) continue;
     plan.prefix.push_back(step_at(p, previous));
     previous = plan.prefix.back().triangle;
     last = p;
@@ -168,7 +168,7 @@ Plan plan_of_steps(const ab::Triangulation& t, CostModel cost, const au::Product
   if (lasso.cycle.empty()) throw std::logic_error("best_lasso returned a lasso without cycle");
   if (lasso.halts) {
     // The goal is entered by the prefix, then the stutter loop keeps the robot in it.
-    const std::uint32_t g = lasso.cycle.front();
+    const au::ProductStateId g = lasso.cycle.front();
     if (last != g) plan.prefix.push_back(step_at(g, previous));
     PlanStep stop = plan.prefix.back();
     stop.point = t.triangle(stop.triangle).centroid;
@@ -177,7 +177,7 @@ Plan plan_of_steps(const ab::Triangulation& t, CostModel cost, const au::Product
   }
   const std::size_t m = lasso.cycle.size();
   for (std::size_t i = 0; i < m; ++i) {
-    const ab::TriangleId before = triangle_of(t, cost, a.system[lasso.cycle[(i + m - 1) % m]]);
+    const ab::TriangleId before = triangle_of(t, cost, a.system[lasso.cycle[(i + m - 1) % m].index()]);
     plan.cycle.push_back(step_at(lasso.cycle[i], before));
   }
   return plan;
@@ -202,8 +202,8 @@ struct Planner::Impl {
 
   /// The product states standing for (q, s): one in the hops model, one per entry in the
   /// length model.
-  std::vector<std::uint32_t> states_of(ab::TriangleId q, au::StateId s) const {
-    std::vector<std::uint32_t> states;
+  std::vector<au::ProductStateId> states_of(ab::TriangleId q, au::StateId s) const {
+    std::vector<au::ProductStateId> states;
     if (q.index() >= t->num_triangles() || s.index() >= b.num_states()) return states;
     const au::Product& a = search.product;
     auto add = [&](std::uint32_t system_state) {
@@ -295,12 +295,14 @@ Plan Planner::replan(ab::Point x, au::StateId s) const {
 std::optional<PlanStep> Planner::next_step(ab::TriangleId q, au::StateId s) const {
   const Impl& m = *impl_;
   const au::Policy& policy = m.search.policy;
-  std::optional<std::uint32_t> best;
-  for (std::uint32_t p : m.states_of(q, s)) {
-    if (policy.can_accept(p) && (!best || policy.cost[p] < policy.cost[*best])) best = p;
+  std::optional<au::ProductStateId> best;
+  for (const au::ProductStateId p : m.states_of(q, s)) {
+    if (policy.can_accept(p) && (!best || policy.cost[p.index()] < policy.cost[best->index()])) {
+      best = p;
+    }
   }
   if (!best) return std::nullopt;
-  const std::uint32_t next = policy.next[*best];
+  const au::ProductStateId next = policy.next[best->index()];
   const au::Product& a = m.search.product;
   PlanStep step;
   if (next == *best) {
@@ -309,9 +311,9 @@ std::optional<PlanStep> Planner::next_step(ab::TriangleId q, au::StateId s) cons
     step.point = m.t->triangle(q).centroid;
     return step;
   }
-  const std::uint32_t state = a.system[next];
+  const std::uint32_t state = a.system[next.index()];
   step.triangle = triangle_of(*m.t, m.options.cost, state);
-  step.buchi = au::StateId(a.buchi[next]);
+  step.buchi = au::StateId(a.buchi[next.index()]);
   step.point = m.options.cost == CostModel::Length
                    ? detail::crossing_entry_point(*m.t, state, m.x0)
                    : detail::crossing_point(*m.t, q, step.triangle);
@@ -321,9 +323,9 @@ std::optional<PlanStep> Planner::next_step(ab::TriangleId q, au::StateId s) cons
 bool Planner::can_accept(ab::TriangleId q, au::StateId s) const {
   const Impl& m = *impl_;
   if (q.index() >= m.t->num_triangles() || s.index() >= m.b.num_states()) return false;
-  const std::vector<std::uint32_t> states = m.states_of(q, s);
+  const std::vector<au::ProductStateId> states = m.states_of(q, s);
   if (!states.empty()) {
-    for (std::uint32_t p : states) {
+    for (const au::ProductStateId p : states) {
       if (m.search.policy.can_accept(p)) return true;
     }
     return false;

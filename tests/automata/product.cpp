@@ -47,6 +47,7 @@ using tlmp::automata::lettered_system;
 using tlmp::automata::LetteredSystem;
 using tlmp::automata::Product;
 using tlmp::automata::ProductLimit;
+using tlmp::automata::ProductStateId;
 using tlmp::automata::ProductOptions;
 using tlmp::automata::StateId;
 using tlmp::automata::translate;
@@ -236,7 +237,7 @@ void check_product(const PlainLts& d, const Buchi& b, const LetteredSystem& ls, 
   std::set<std::uint32_t> distinct_initial;
   for (StateId s0 : b.initial_states()) distinct_initial.insert(s0.value());
   RC_ASSERT(a.initial.size() == distinct_initial.size());
-  for (std::uint32_t i = 0; i < a.initial.size(); ++i) RC_ASSERT(a.initial[i] == i);
+  for (std::uint32_t i = 0; i < a.initial.size(); ++i) RC_ASSERT(a.initial[i] == ProductStateId(i));
   for (std::uint32_t p = 0; p < a.num_states(); ++p) {
     RC_ASSERT((a.system[p] == Product::kStart) == (p < a.initial.size()));
   }
@@ -273,7 +274,7 @@ void check_product(const PlainLts& d, const Buchi& b, const LetteredSystem& ls, 
     for (std::uint32_t s = 0; s < b.num_states(); ++s) {
       const auto p = a.find(q, S(s));
       RC_ASSERT(p.has_value() == o.states.contains(Pair{q, s}));
-      if (p) RC_ASSERT(pair_of(a, *p) == (Pair{q, s}));
+      if (p) RC_ASSERT(pair_of(a, p->value()) == (Pair{q, s}));
     }
   }
   // The state and edge arrays, and a bit per (q, s) pair in the pair index.
@@ -361,15 +362,15 @@ TEST_CASE("build_product on a hand-computed example") {
   // (1,1) → (0,1).
   CHECK(a.system == std::vector<std::uint32_t>{Product::kStart, 0, 0, 1, 1});
   CHECK(a.buchi == std::vector<std::uint32_t>{0, 0, 1, 0, 1});
-  CHECK(a.initial == std::vector<std::uint32_t>{0});
+  CHECK(a.initial == std::vector<ProductStateId>{ProductStateId(0)});
   CHECK(a.graph.offsets == std::vector<std::uint32_t>{0, 2, 3, 4, 6, 7});
   CHECK(a.graph.targets == std::vector<std::uint32_t>{1, 2, 3, 4, 1, 2, 2});
   CHECK(a.accepting == std::vector<bool>{false, false, true, false, true});
   // Halting in 0 (label a) is accepted from B's 0 (via 1) and 1; in 1 (label {}) only from 1.
   CHECK(a.halting == std::vector<bool>{false, true, true, false, true});
   CHECK(a.num_halting() == 3);
-  CHECK(a.find(0, S(0)) == 1u);
-  CHECK(a.find(1, S(1)) == 4u);
+  CHECK(a.find(0, S(0)) == ProductStateId(1));
+  CHECK(a.find(1, S(1)) == ProductStateId(4));
   CHECK_THROWS_AS(a.find(2, S(0)), std::out_of_range);
   CHECK_THROWS_AS(a.find(Product::kStart, S(0)), std::out_of_range);
   CHECK_THROWS_AS(a.find(0, S(2)), std::out_of_range);

@@ -44,6 +44,7 @@ using tlmp::automata::LetteredSystem;
 using tlmp::automata::Policy;
 using tlmp::automata::Product;
 using tlmp::automata::ProductLasso;
+using tlmp::automata::ProductStateId;
 using tlmp::automata::Sccs;
 using tlmp::automata::SearchLimit;
 using tlmp::automata::SearchOptions;
@@ -53,7 +54,22 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kStart = Product::kStart;
-constexpr std::uint32_t kNone = Product::kNone;
+constexpr ProductStateId kNone = Policy::kNone;
+
+ProductStateId id(std::uint32_t p) { return ProductStateId(p); }
+
+std::vector<ProductStateId> ids(std::initializer_list<std::uint32_t> states) {
+  std::vector<ProductStateId> out;
+  for (const std::uint32_t p : states) out.push_back(id(p));
+  return out;
+}
+
+/// The raw ids of a lasso's states (CsrGraph's vertices).
+std::vector<std::uint32_t> raw(const std::vector<ProductStateId>& states) {
+  std::vector<std::uint32_t> out;
+  for (const ProductStateId p : states) out.push_back(p.value());
+  return out;
+}
 
 /// A uniform draw from [lo, hi), at RapidCheck's nominal size (see tests/automata/emptiness.cpp).
 template <class T>
@@ -95,9 +111,10 @@ Sccs closure_sccs(const CsrGraph& g) {
     }
   }
   Sccs s;
-  s.component.assign(n, kNone);
+  constexpr std::uint32_t kUnassigned = ~std::uint32_t{0};
+  s.component.assign(n, kUnassigned);
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.component[i] != kNone) continue;
+    if (s.component[i] != kUnassigned) continue;
     const std::uint32_t c = s.count++;
     std::size_t members = 0;
     for (std::size_t j = i; j < n; ++j) {
@@ -205,13 +222,13 @@ Instance random_instance() {
   }
   x.a.graph = csr(out);
   if (with_start) {
-    for (std::uint32_t p = 0; p < starts; ++p) x.a.initial.push_back(p);
+    for (std::uint32_t p = 0; p < starts; ++p) x.a.initial.push_back(id(p));
   } else {
     for (std::uint32_t p = 0; p < n; ++p) {
-      if (uniform(0, 3) == 0) x.a.initial.push_back(p);
+      if (uniform(0, 3) == 0) x.a.initial.push_back(id(p));
     }
     if (x.a.initial.empty() && uniform(0, 8) != 0)
-      x.a.initial.push_back(uniform<std::uint32_t>(0, n));
+      x.a.initial.push_back(id(uniform<std::uint32_t>(0, n)));
   }
   x.a.system_states = m;
   x.a.buchi_states = 1;
@@ -331,12 +348,13 @@ void check_policy_state(const Instance& x, const Oracle& o, const Policy& policy
     RC_ASSERT(near(policy.own_cycle_cost[p], o.own[p]));
     RC_ASSERT(near(beta * policy.own_cycle_cost[p], o.cost[p]));
     if (x.a.halting[p])
-      RC_ASSERT(policy.next[p] == p);
+      RC_ASSERT(policy.next[p] == id(p));
     else
-      RC_ASSERT(has_edge(x.a.graph, p, policy.next[p]));
+      RC_ASSERT(has_edge(x.a.graph, p, policy.next[p].value()));
   } else {
-    RC_ASSERT(has_edge(x.a.graph, p, policy.next[p]));
-    RC_ASSERT(near(edge_cost(x, p, policy.next[p]) + o.cost[policy.next[p]], o.cost[p]));
+    const std::uint32_t next = policy.next[p].value();
+    RC_ASSERT(has_edge(x.a.graph, p, next));
+    RC_ASSERT(near(edge_cost(x, p, next) + o.cost[next], o.cost[p]));
   }
   if (x.exact()) {
     // Exact sums: a goal keeps its own lasso on ties, and otherwise the smallest optimal
@@ -346,11 +364,11 @@ void check_policy_state(const Instance& x, const Oracle& o, const Policy& policy
     RC_ASSERT((policy.own_cycle_cost[p] != kInf) == own_optimal);
     const bool positive = x.kind != CostKind::Integral || x.a.system[p] == kStart;
     if (!own_optimal && positive) {
-      std::uint32_t smallest = kNone;
+      std::uint32_t smallest = kNone.value();
       for (std::uint32_t t : x.a.graph.successors(p)) {
         if (edge_cost(x, p, t) + o.cost[t] == o.cost[p]) smallest = std::min(smallest, t);
       }
-      RC_ASSERT(policy.next[p] == smallest);
+      RC_ASSERT(policy.next[p] == id(smallest));
     }
   } else if (o.own[p] != kInf && beta * o.own[p] < through_successor - 1e-6) {
     RC_ASSERT(policy.own_cycle_cost[p] != kInf);
@@ -363,8 +381,8 @@ void check_policy_run(const Instance& x, const Policy& policy, std::uint32_t p) 
   const std::size_t n = x.a.num_states();
   bool accepting_or_halted = false;
   for (std::size_t step = 0; step < 3 * n; ++step) {
-    const std::uint32_t next = policy.next[p];
-    RC_ASSERT(next != kNone);
+    RC_ASSERT(policy.next[p] != kNone);
+    const std::uint32_t next = policy.next[p].value();
     const bool halts = next == p && x.a.halting[p] && x.a.system[p] != kStart;
     RC_ASSERT((halts || has_edge(x.a.graph, p, next)));
     if (step >= n && (halts || x.a.accepting[p])) accepting_or_halted = true;
@@ -375,10 +393,11 @@ void check_policy_run(const Instance& x, const Policy& policy, std::uint32_t p) 
 
 /// The lasso's costs recomputed edge by edge, and its cost against the oracle.
 void check_lasso(const Instance& x, const Oracle& o, const ProductLasso& lasso, double expected,
-                 std::optional<std::uint32_t> from) {
+                 std::optional<ProductStateId> from) {
   RC_ASSERT(is_accepting_product_lasso(x.a, lasso, from));
-  std::vector<std::uint32_t> run = lasso.prefix;
-  run.push_back(lasso.cycle.front());
+  std::vector<std::uint32_t> run = raw(lasso.prefix);
+  const std::vector<std::uint32_t> lasso_cycle = raw(lasso.cycle);
+  run.push_back(lasso_cycle.front());
   double prefix = 0;
   for (std::size_t i = 0; i + 1 < run.size(); ++i) {
     RC_ASSERT(has_edge(x.a.graph, run[i], run[i + 1]));
@@ -387,18 +406,18 @@ void check_lasso(const Instance& x, const Oracle& o, const ProductLasso& lasso, 
   double cycle = 0;
   if (lasso.halts) {
     RC_ASSERT(lasso.cycle.size() == 1u);
-    RC_ASSERT(x.a.halting[lasso.cycle.front()]);
-    cycle = halt_cost(x, lasso.cycle.front());
+    RC_ASSERT(x.a.halting[lasso_cycle.front()]);
+    cycle = halt_cost(x, lasso_cycle.front());
   } else {
     for (std::size_t i = 0; i < lasso.cycle.size(); ++i) {
-      const std::uint32_t u = lasso.cycle[i];
-      const std::uint32_t v = lasso.cycle[(i + 1) % lasso.cycle.size()];
+      const std::uint32_t u = lasso_cycle[i];
+      const std::uint32_t v = lasso_cycle[(i + 1) % lasso_cycle.size()];
       RC_ASSERT(has_edge(x.a.graph, u, v));
       cycle += edge_cost(x, u, v);
     }
-    RC_ASSERT(x.a.accepting[lasso.cycle.front()]);
-    RC_ASSERT(!x.a.halting[lasso.cycle.front()]);
-    RC_ASSERT(near(cycle, o.own[lasso.cycle.front()]));
+    RC_ASSERT(x.a.accepting[lasso_cycle.front()]);
+    RC_ASSERT(!x.a.halting[lasso_cycle.front()]);
+    RC_ASSERT(near(cycle, o.own[lasso_cycle.front()]));
   }
   RC_ASSERT(near(lasso.prefix_cost, prefix));
   RC_ASSERT(near(lasso.cycle_cost, cycle));
@@ -414,15 +433,15 @@ std::optional<ProductLasso> check_instance(const Instance& x) {
   RC_ASSERT(policy.cost.size() == n);
   const std::vector<bool> reach = can_reach_goal(x, o);
   for (std::uint32_t p = 0; p < n; ++p) {
-    RC_ASSERT(policy.can_accept(p) == reach[p]);
+    RC_ASSERT(policy.can_accept(id(p)) == reach[p]);
     check_policy_state(x, o, policy, p);
-    if (policy.can_accept(p)) check_policy_run(x, policy, p);
-    const auto lasso = best_lasso(x.a, x.d, policy, x.options, p);
+    if (policy.can_accept(id(p))) check_policy_run(x, policy, p);
+    const auto lasso = best_lasso(x.a, x.d, policy, x.options, id(p));
     RC_ASSERT(lasso.has_value() == reach[p]);
-    if (lasso) check_lasso(x, o, *lasso, o.cost[p], p);
+    if (lasso) check_lasso(x, o, *lasso, o.cost[p], id(p));
   }
   double best = kInf;
-  for (std::uint32_t p : x.a.initial) best = std::min(best, o.cost[p]);
+  for (const ProductStateId p : x.a.initial) best = std::min(best, o.cost[p.index()]);
   const auto lasso = best_lasso(x.a, x.d, policy, x.options);
   RC_ASSERT(lasso.has_value() == (best != kInf));
   if (lasso) check_lasso(x, o, *lasso, best, std::nullopt);
@@ -449,7 +468,7 @@ Plain plain(const std::vector<std::vector<std::uint32_t>>& out, std::vector<bool
   x.a.buchi.assign(n, 0);
   x.a.accepting = std::move(accepting);
   x.a.halting = std::move(halting);
-  x.a.initial = std::move(initial);
+  for (const std::uint32_t p : initial) x.a.initial.push_back(id(p));
   x.a.system_states = n;
   x.a.buchi_states = 1;
   x.d.graph = x.a.graph;
@@ -509,10 +528,10 @@ tlmp::logic::Letter letter(const Lts& d, std::uint32_t q) {
 /// (Start dropped), the halting state's label forever when the lasso halts.
 tlmp::logic::LassoWord word_of(const Lts& d, const Product& a, const ProductLasso& lasso) {
   tlmp::logic::LassoWord w;
-  for (std::uint32_t p : lasso.prefix) {
+  for (const std::uint32_t p : raw(lasso.prefix)) {
     if (a.system[p] != kStart) w.prefix.push_back(letter(d, a.system[p]));
   }
-  for (std::uint32_t p : lasso.cycle) w.cycle.push_back(letter(d, a.system[p]));
+  for (const std::uint32_t p : raw(lasso.cycle)) w.cycle.push_back(letter(d, a.system[p]));
   return w;
 }
 
@@ -616,7 +635,7 @@ TEST_CASE("policy and best lassos match the brute-force optimum on random produc
     const auto lasso = check_instance(x);
     if (!lasso) return;
     ++planned[x.kind];
-    if (x.a.system[lasso->prefix.empty() ? lasso->cycle[0] : lasso->prefix[0]] == kStart) {
+    if (x.a.system[(lasso->prefix.empty() ? lasso->cycle[0] : lasso->prefix[0]).index()] == kStart) {
       ++from_start;
     }
     ++(lasso->halts ? halting_plans : cycle_plans);
@@ -716,15 +735,15 @@ TEST_CASE("hand-made products have the expected plans", "[product_search]") {
     x.d.halt_cost = {0, 10, 0, 0};
     const Policy policy = feedback_policy(x.a, x.d, x.sccs);
     CHECK(policy.cost == std::vector<double>{4, 10, 3, 2});
-    CHECK(policy.next == std::vector<std::uint32_t>{2, 1, 3, 2});
+    CHECK(policy.next == ids({2, 1, 3, 2}));
     CHECK(policy.own_cycle_cost[1] == 10);
     CHECK(policy.own_cycle_cost[3] == 2);
     CHECK(policy.own_cycle_cost[2] == kInf);
-    CHECK(policy.halts_at(1));
+    CHECK(policy.halts_at(id(1)));
     const auto lasso = best_lasso(x.a, x.d, policy);
     REQUIRE(lasso);
-    CHECK(lasso->prefix == std::vector<std::uint32_t>{0, 2});
-    CHECK(lasso->cycle == std::vector<std::uint32_t>{3, 2});
+    CHECK(lasso->prefix == ids({0, 2}));
+    CHECK(lasso->cycle == ids({3, 2}));
     CHECK_FALSE(lasso->halts);
     CHECK(lasso->prefix_cost == 2);
     CHECK(lasso->cycle_cost == 2);
@@ -740,23 +759,23 @@ TEST_CASE("hand-made products have the expected plans", "[product_search]") {
       const auto halt = best_lasso(x.a, x.d, p5h, options);
       REQUIRE(halt);
       CHECK(halt->halts);
-      CHECK(halt->prefix == std::vector<std::uint32_t>{0});
-      CHECK(halt->cycle == std::vector<std::uint32_t>{1});
+      CHECK(halt->prefix == ids({0}));
+      CHECK(halt->cycle == ids({1}));
       CHECK(halt->cost == 6);
     }
   }
   SECTION("no goal reachable: infinite cost and no lasso") {
     Plain x = plain({{1}, {0}, {2}}, {false, false, true}, {false, false, false}, {0});
     const Policy policy = feedback_policy(x.a, x.d, x.sccs);
-    CHECK_FALSE(policy.can_accept(0));
-    CHECK_FALSE(policy.can_accept(1));
+    CHECK_FALSE(policy.can_accept(id(0)));
+    CHECK_FALSE(policy.can_accept(id(1)));
     CHECK(policy.cost[2] == 1);  // accepting self-loop
     CHECK(policy.next[0] == Policy::kNone);
     CHECK_FALSE(best_lasso(x.a, x.d, policy).has_value());
-    const auto from2 = best_lasso(x.a, x.d, policy, {}, 2u);
+    const auto from2 = best_lasso(x.a, x.d, policy, {}, id(2));
     REQUIRE(from2);
     CHECK(from2->prefix.empty());
-    CHECK(from2->cycle == std::vector<std::uint32_t>{2});
+    CHECK(from2->cycle == ids({2}));
     CHECK_FALSE(from2->halts);
   }
   SECTION("a Start state pays the initial costs") {
@@ -768,7 +787,7 @@ TEST_CASE("hand-made products have the expected plans", "[product_search]") {
     a.buchi = {0, 0, 0};
     a.accepting = {false, false, false};
     a.halting = {false, true, true};
-    a.initial = {0};
+    a.initial = ids({0});
     a.system_states = 2;
     a.buchi_states = 1;
     LetteredSystem d;
@@ -781,16 +800,16 @@ TEST_CASE("hand-made products have the expected plans", "[product_search]") {
     const Sccs sccs = closure_sccs(a.graph);
     const Policy policy = feedback_policy(a, d, sccs);
     CHECK(policy.cost == std::vector<double>{5, 0, 4});
-    CHECK(policy.next[0] == 1);  // 5 + 0 < 2 + 4
+    CHECK(policy.next[0] == id(1));  // 5 + 0 < 2 + 4
     const auto lasso = best_lasso(a, d, policy);
     REQUIRE(lasso);
-    CHECK(lasso->prefix == std::vector<std::uint32_t>{0});
-    CHECK(lasso->cycle == std::vector<std::uint32_t>{1});
+    CHECK(lasso->prefix == ids({0}));
+    CHECK(lasso->cycle == ids({1}));
     CHECK(lasso->prefix_cost == 5);
     d.initial_cost = {6, 2};  // a tie at 6: the smaller successor
     const Policy tie = feedback_policy(a, d, sccs);
     CHECK(tie.cost[0] == 6);
-    CHECK(tie.next[0] == 1);
+    CHECK(tie.next[0] == id(1));
   }
 }
 
@@ -803,7 +822,7 @@ TEST_CASE("zero-cost edges into a goal of a larger value than the first one", "[
   x.d.halt_cost = {0, 0, 5, 0, 0};
   const Policy policy = feedback_policy(x.a, x.d, x.sccs);
   CHECK(policy.cost == std::vector<double>{6, 0, 5, 5, 6});
-  CHECK(policy.next == std::vector<std::uint32_t>{1, 1, 2, 2, 3});
+  CHECK(policy.next == ids({1, 1, 2, 2, 3}));
 }
 
 TEST_CASE("the policy on a grid is the breadth-first distance to the halting states",
@@ -838,9 +857,9 @@ TEST_CASE("the policy on a grid is the breadth-first distance to the halting sta
     CHECK(policy.cost == dist);
     for (std::uint32_t p = 0; p < n; ++p) {
       if (halting[p])
-        REQUIRE(policy.next[p] == p);
+        REQUIRE(policy.next[p] == id(p));
       else
-        REQUIRE(dist[policy.next[p]] == dist[p] - 1);
+        REQUIRE(dist[policy.next[p].index()] == dist[p] - 1);
     }
   }
   SECTION("every edge costs 3, halting costs 2, beta 0.5") {
@@ -857,21 +876,21 @@ TEST_CASE("is_accepting_product_lasso checks the structure", "[product_search]")
   // 0 → 1 → 2 → 1, 2 accepting; 3 halting, 0 → 3; 4 isolated.
   Plain x = plain({{1, 3}, {2}, {1}, {}, {}}, {false, false, true, false, false},
                   {false, false, false, true, false}, {0});
-  const auto lasso = [](std::vector<std::uint32_t> prefix, std::vector<std::uint32_t> cycle,
-                        bool halts = false) {
+  const auto lasso = [](std::initializer_list<std::uint32_t> prefix,
+                        std::initializer_list<std::uint32_t> cycle, bool halts = false) {
     ProductLasso l;
-    l.prefix = std::move(prefix);
-    l.cycle = std::move(cycle);
+    l.prefix = ids(prefix);
+    l.cycle = ids(cycle);
     l.halts = halts;
     return l;
   };
   CHECK(is_accepting_product_lasso(x.a, lasso({0}, {1, 2})));
   CHECK(is_accepting_product_lasso(x.a, lasso({0, 1}, {2, 1})));
   CHECK(is_accepting_product_lasso(x.a, lasso({0}, {3}, true)));
-  CHECK(is_accepting_product_lasso(x.a, lasso({}, {1, 2}), 1u));
-  CHECK(is_accepting_product_lasso(x.a, lasso({2}, {1, 2}), 2u));
+  CHECK(is_accepting_product_lasso(x.a, lasso({}, {1, 2}), id(1)));
+  CHECK(is_accepting_product_lasso(x.a, lasso({2}, {1, 2}), id(2)));
   CHECK_FALSE(is_accepting_product_lasso(x.a, lasso({}, {1, 2})));         // 1 is not initial
-  CHECK_FALSE(is_accepting_product_lasso(x.a, lasso({0}, {1, 2}), 1u));    // not from 1
+  CHECK_FALSE(is_accepting_product_lasso(x.a, lasso({0}, {1, 2}), id(1)));    // not from 1
   CHECK_FALSE(is_accepting_product_lasso(x.a, lasso({0}, {2, 1})));        // no edge 0 → 2
   CHECK_FALSE(is_accepting_product_lasso(x.a, lasso({0, 1}, {2})));        // 2 → 2 missing
   CHECK_FALSE(is_accepting_product_lasso(x.a, lasso({0}, {1})));           // 1 → 1 missing
@@ -952,7 +971,7 @@ TEST_CASE("bad input gets a clear message", "[product_search]") {
   bad_beta.beta = -1;
   CHECK_THAT(message_of(x, bad_beta), Catch::Contains("beta"));
   const Policy policy = feedback_policy(x.a, x.d, x.sccs);
-  CHECK_THROWS_WITH(best_lasso(x.a, x.d, policy, {}, 9u), Catch::Contains("from state 9 of 2"));
+  CHECK_THROWS_WITH(best_lasso(x.a, x.d, policy, {}, id(9)), Catch::Contains("from state 9 of 2"));
   Policy short_policy = policy;
   short_policy.cost.pop_back();
   CHECK_THROWS_WITH(best_lasso(x.a, x.d, short_policy), Catch::Contains("Policy"));
@@ -996,7 +1015,7 @@ TEST_CASE("end to end: plans satisfy their formulas", "[product_search]") {
     // From corner a the three other corners are 3 + 3 + 3 steps apart; Start → q0 costs 0.
     CHECK(p.lasso->cost == 9);
     CHECK(p.lasso->prefix.size() == 10u);  // (Start, s0) and 9 states before the halting one
-    CHECK(p.a.system[p.lasso->prefix.front()] == kStart);
+    CHECK(p.a.system[p.lasso->prefix.front().index()] == kStart);
   }
   SECTION("an unsatisfiable specification has no plan") {
     Lts d = ring(4);
@@ -1062,7 +1081,7 @@ TEST_CASE("the hops search walks a built product backwards without reversing it"
     ++compared;
     // Cycle goals: accepting states on a cycle, without the stutter loop.
     for (std::uint32_t p = 0; p < a.num_states(); ++p) {
-      if (a.accepting[p] && !a.halting[p] && implicit.can_accept(p) && a.system[p] != kStart) {
+      if (a.accepting[p] && !a.halting[p] && implicit.can_accept(id(p)) && a.system[p] != kStart) {
         ++with_cycles;
         break;
       }
@@ -1136,7 +1155,7 @@ TEST_CASE("the cycle searches' work limit does not depend on the threads", "[pro
     CHECK(policy.cycle_work == n * n);
     for (std::uint32_t p = 0; p < n; ++p) {
       CHECK(policy.own_cycle_cost[p] == n);
-      CHECK(policy.next[p] == (p + 1) % n);
+      CHECK(policy.next[p] == id((p + 1) % n));
     }
   }
 }

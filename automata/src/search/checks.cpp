@@ -51,8 +51,8 @@ void check_product_shape(const Product& a, const LetteredSystem& d) {
     bad_input("Product::accepting and Product::halting must have one entry per state (" + str(n) +
               ")");
   }
-  for (std::uint32_t p : a.initial) {
-    if (p >= n) bad_input("initial product state " + str(p) + " of " + str(n));
+  for (const ProductStateId p : a.initial) {
+    if (p.index() >= n) bad_input("initial product state " + str(p.index()) + " of " + str(n));
   }
   const std::size_t system_states = d.graph.num_vertices();
   if (!d.edge_cost.empty() && d.edge_cost.size() != d.graph.num_edges()) {

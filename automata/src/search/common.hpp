@@ -18,7 +18,9 @@
 namespace tlmp::automata::search_detail {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
-inline constexpr std::uint32_t kNone = Product::kNone;
+/// The raw value of kNoProductState: the internals run on raw ids (CsrGraph's), and wrap them
+/// as ProductStateId where they enter the Policy.
+inline constexpr std::uint32_t kNone = kNoProductState.value();
 inline constexpr std::uint32_t kStart = Product::kStart;
 
 /// Integral costs up to this bound use Dial's bucket queue: its pop scans at most this many

@@ -94,7 +94,7 @@ void find_goal_cycles(const Product& a, const Sccs& sccs, const EdgeCosts& costs
         if (i >= cycle_goals.size()) break;
         const std::uint32_t g = cycle_goals[i];
         policy.own_cycle_cost[g] = cycles.cycle(g);
-        policy.next[g] = cycles.first_step();
+        policy.next[g] = ProductStateId(cycles.first_step());
         policy.cost[g] = options.beta * policy.own_cycle_cost[g];
       }
     } catch (...) {

@@ -53,11 +53,11 @@ void backward_pass(const Product& a, const CsrGraph& predecessors, const EdgeCos
       const double nd = du + costs.system_edge(v, u);
       if (nd < policy.cost[v]) {
         policy.cost[v] = nd;
-        policy.next[v] = u;
+        policy.next[v] = ProductStateId(u);
         own[v] = false;
         queue.push(nd, v);
-      } else if (nd == policy.cost[v] && !own[v] && u < policy.next[v]) {
-        policy.next[v] = u;
+      } else if (nd == policy.cost[v] && !own[v] && u < policy.next[v].value()) {
+        policy.next[v] = ProductStateId(u);
       }
     }
   }
@@ -261,7 +261,7 @@ void breadth_first_pass(const Product& a, const std::vector<std::uint32_t>& leve
     for (std::uint32_t w : a.graph.successors(p)) {
       best = std::min(best, level[w] == l - 1 ? w : kNone);
     }
-    policy.next[p] = best;
+    policy.next[p] = ProductStateId(best);
     policy.cost[p] = l;
   }
 }
@@ -274,9 +274,9 @@ void finish_start_states(const Product& a, const EdgeCosts& costs, Policy& polic
     for (std::uint32_t p2 : a.graph.successors(p)) {
       if (policy.cost[p2] == kInfinity) continue;
       const double c = costs.start_edge(p2) + policy.cost[p2];
-      if (c < policy.cost[p] || (c == policy.cost[p] && p2 < policy.next[p])) {
+      if (c < policy.cost[p] || (c == policy.cost[p] && p2 < policy.next[p].value())) {
         policy.cost[p] = c;
-        policy.next[p] = p2;
+        policy.next[p] = ProductStateId(p2);
       }
     }
   }

@@ -23,7 +23,7 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
   const EdgeCosts costs(a, d);
   const std::size_t n = a.num_states();
   Policy policy;
-  policy.next.assign(n, kNone);
+  policy.next.assign(n, kNoProductState);
   policy.cost.assign(n, kInfinity);
   policy.own_cycle_cost.assign(n, kInfinity);
 
@@ -33,7 +33,7 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
   for (std::uint32_t p = 0; p < n; ++p) {
     if (is_halting_goal(a, p)) {
       policy.own_cycle_cost[p] = costs.halt(p);
-      policy.next[p] = p;
+      policy.next[p] = ProductStateId(p);
       policy.cost[p] = options.beta * policy.own_cycle_cost[p];
     } else if (sccs != nullptr && is_cycle_goal(a, *sccs, p) && !is_start(a, p)) {
       cycle_goals.push_back(p);

@@ -31,8 +31,22 @@
 
 #include "tlmp/automata/buchi.hpp"
 #include "tlmp/automata/graph.hpp"
+#include "tlmp/core/strong_id.hpp"
 
 namespace tlmp::automata {
+
+/// Tag of ProductStateId.
+struct ProductStateTag;
+/// A state of the product A = D' × B (Def. 5): an index into the per-state vectors of Product
+/// and Policy through `index()`. The (Start, s0) states are real states like any other; that a
+/// state's D' component is Start is Product::system[p] == Product::kStart, a D' state, not an id.
+using ProductStateId = core::StrongId<ProductStateTag>;
+
+/// "No product state", for the per-state arrays whose entries may have none (Policy::next),
+/// where std::optional would double the entry's 4 bytes on the hot backward pass. It is no state
+/// of any product: build_product numbers at most 2^32 - 2 states. Interfaces that may return
+/// nothing (Product::find, best_lasso's start) use std::optional instead.
+inline constexpr ProductStateId kNoProductState{~std::uint32_t{0}};
 
 /// D' as the product needs it: D's states 0 … n-1 in CSR form, the letter (valuation over B's
 /// propositions) each state is observed as, the initial states Q0, and optional costs.
@@ -156,17 +170,21 @@ struct PairIndex {
 };
 
 /// The reachable part of A = D' × B with the stutter extension. Product state p is the pair
-/// (system[p], buchi[p]); system[p] == kStart for the (Start, s0) states, which are exactly
-/// the initial ones and come first; the other states follow in increasing (q, s) order, so
-/// that the Büchi states of one triangle sit side by side.
+/// (system[p.index()], buchi[p.index()]); system[p] == kStart for the (Start, s0) states, which
+/// are exactly the initial ones and come first; the other states follow in increasing (q, s)
+/// order, so that the Büchi states of one triangle sit side by side. The per-state vectors are
+/// indexed by ProductStateId::index(); `graph` holds the ids' raw values (CsrGraph is untyped).
 struct Product {
+  /// The D' state Start in `system` (a state of D', not of A: no D state has this index).
   static constexpr std::uint32_t kStart = ~std::uint32_t{0};
-  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
 
   CsrGraph graph;  ///< →_A (without the stutter loops, which `halting` records)
+  /// The D' component of each state: a state of the LetteredSystem, or kStart.
   std::vector<std::uint32_t> system;
+  /// The Büchi component of each state (a StateId's value).
   std::vector<std::uint32_t> buchi;
-  std::vector<std::uint32_t> initial;
+  /// A's initial states (Start, s0), one per initial state s0 of B.
+  std::vector<ProductStateId> initial;
   std::vector<bool> accepting;  ///< F_A = Q' × F
   std::vector<bool> halting;    ///< has the stutter loop: B accepts h(q)^ω from buchi[p]
   std::size_t system_states = 0;
@@ -177,7 +195,7 @@ struct Product {
   std::size_t num_halting() const;
   /// The product state (q, s), if reachable; O(1) (`pairs`). For real states
   /// only: throws std::out_of_range unless q < system_states and s < buchi_states.
-  std::optional<std::uint32_t> find(std::uint32_t q, StateId s) const;
+  std::optional<ProductStateId> find(std::uint32_t q, StateId s) const;
   /// Bytes held by the product's vectors (the figure reported next to its size).
   std::size_t memory_bytes() const;
 

@@ -47,8 +47,8 @@ class SearchLimit : public std::runtime_error {
 /// cycle[m-1], cycle[0], … . When `halts`, cycle is the single halting state (its stutter
 /// loop). prefix may be empty only if cycle[0] is initial.
 struct ProductLasso {
-  std::vector<std::uint32_t> prefix;
-  std::vector<std::uint32_t> cycle;
+  std::vector<ProductStateId> prefix;
+  std::vector<ProductStateId> cycle;
   bool halts = false;
   double prefix_cost = 0;
   double cycle_cost = 0;
@@ -61,8 +61,12 @@ struct ProductLasso {
 /// from p (the cost-to-go); +infinity marks the states from which acceptance is impossible —
 /// the violation check of Remark 1.
 struct Policy {
-  static constexpr std::uint32_t kNone = Product::kNone;
-  std::vector<std::uint32_t> next;  ///< kNone when impossible; p itself when p halts
+  /// next[p] when acceptance is impossible from p.
+  static constexpr ProductStateId kNone = kNoProductState;
+  /// Per state (by index()): the successor on an optimal lasso; kNone when acceptance is
+  /// impossible; p itself when p halts.
+  std::vector<ProductStateId> next;
+  /// Per state (by index()): the optimal lasso cost from it, +infinity when impossible.
   std::vector<double> cost;
   /// The cycle cost of goal p if the optimum from p is p's own cycle, else +infinity.
   std::vector<double> own_cycle_cost;
@@ -71,10 +75,12 @@ struct Policy {
   /// on any number of threads; 0 when there are no cycle goals.
   std::size_t cycle_work = 0;
 
-  bool can_accept(std::uint32_t p) const {
-    return cost[p] < std::numeric_limits<double>::infinity();
+  /// Whether an accepting lasso starts at p (Remark 1's violation check is its negation).
+  bool can_accept(ProductStateId p) const {
+    return cost[p.index()] < std::numeric_limits<double>::infinity();
   }
-  bool halts_at(std::uint32_t p) const { return next[p] == p; }
+  /// Whether the policy halts at p (takes its stutter loop).
+  bool halts_at(ProductStateId p) const { return next[p.index()] == p; }
 };
 
 /// The policy: cycle costs of the goals (per accepting state, a shortest cycle back to it
@@ -105,12 +111,12 @@ Policy halting_policy(const Product& a, const LetteredSystem& d, const SearchOpt
 /// path back (one search, of at most max_cycle_work edge relaxations).
 std::optional<ProductLasso> best_lasso(const Product& a, const LetteredSystem& d,
                                        const Policy& policy, const SearchOptions& options = {},
-                                       std::optional<std::uint32_t> from = std::nullopt);
+                                       std::optional<ProductStateId> from = std::nullopt);
 
 /// Whether `lasso` is a lasso of A as documented above (edges exist, prefix starts at an
 /// initial state or `from`, the cycle is closed and contains an accepting state or is a
 /// halting stutter loop) — an independent check used by the tests.
 bool is_accepting_product_lasso(const Product& a, const ProductLasso& lasso,
-                                std::optional<std::uint32_t> from = std::nullopt);
+                                std::optional<ProductStateId> from = std::nullopt);
 
 }  // namespace tlmp::automata
