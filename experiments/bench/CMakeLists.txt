@@ -19,6 +19,14 @@ if(TARGET tlmp::planning)
   target_link_libraries(bench_plan PRIVATE tlmp::planning tlmp::options)
 endif()
 
+# The hand-written graph algorithms of automata/ beside Boost.Graph's (through
+# tlmp/automata/bgl.hpp) on the 100 × 100 grid coverage product; --out writes the Markdown
+# table (docs/results/bgl.md).
+if(TARGET tlmp::planning)
+  add_executable(bench_bgl bench_bgl.cpp)
+  target_link_libraries(bench_bgl PRIVATE tlmp::planning tlmp::automata_bgl benchmark::benchmark tlmp::options)
+endif()
+
 # Translator sizes and times per benchmark family, tlmp and `spin -f` side by side, with the
 # LTL2BA and Spot reference sizes (a driver printing Markdown tables).
 add_executable(bench_translate translate_table.cpp)

@@ -28,11 +28,13 @@
 /// The stutter loops of the product (Product::halting, Def. 6) are not edges of Product::graph
 /// and so not edges of ProductView.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
