@@ -14,9 +14,9 @@
 
 namespace tlmp::automata::search_detail {
 
-/// The prices of A's edges (header: D's edge costs, the Start edges' initial costs, the stutter
-/// loop's halt cost), looked up in D: a product edge p → p' moves D from system[p] to
-/// system[p'].
+/// The prices of A's edges (product_search.hpp's objective: D's edge costs, the Start edges'
+/// initial costs, the stutter loop's halt cost), looked up in D: a product edge p → p' moves D
+/// from system[p] to system[p'].
 class EdgeCosts {
  public:
   EdgeCosts(const Product& a, const LetteredSystem& d) : a_(a), d_(d) {

@@ -67,7 +67,7 @@ struct LetteredSystem {
   std::vector<double> initial_cost;
 };
 
-/// The labelled-transition concept (DESIGN.md): num_states(), initial_states(),
+/// The labelled-transition concept: num_states(), initial_states(),
 /// successors(q) and label(q) (a range of proposition names), with q convertible from and to
 /// an index through the system's own state type (a strong id with index() or a plain integer).
 template <class D>

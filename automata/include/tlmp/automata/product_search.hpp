@@ -23,6 +23,7 @@
 
 namespace tlmp::automata {
 
+/// The objective's weight and the limits of the search.
 struct SearchOptions {
   /// Weight of the cycle cost (β ≥ 0; P_MAS_TG's and LOMAP's prefix + β × suffix).
   double beta = 1;
@@ -38,6 +39,7 @@ struct SearchOptions {
   unsigned threads = 0;
 };
 
+/// Thrown when the cycle searches exceed SearchOptions::max_cycle_work.
 class SearchLimit : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
