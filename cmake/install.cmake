@@ -16,6 +16,9 @@ foreach(module IN LISTS tlmp_modules)
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+# The opt-in Boost.Graph views (tlmp/automata/bgl.hpp): an interface target over
+# tlmp::automata and Boost::headers.
+install(TARGETS tlmp_automata_bgl EXPORT tlmpTargets)
 install(TARGETS tlmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The targets keep their EXPORT_NAME under the namespace: tlmp_planning becomes tlmp::planning,

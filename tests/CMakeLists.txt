@@ -35,8 +35,11 @@ endfunction()
 
 tlmp_add_module_tests(logic)
 tlmp_add_module_tests(automata)
+# Boost.Graph as the oracle of the hand-written graph algorithms (tlmp/automata/bgl.hpp).
+target_link_libraries(test_automata_bgl_oracle PRIVATE tlmp::automata_bgl)
 tlmp_add_module_tests(abstraction)
 tlmp_add_module_tests(planning)
+target_link_libraries(test_planning_bgl_oracle PRIVATE tlmp::automata_bgl)
 tlmp_add_module_tests(hybrid)
 tlmp_add_module_tests(verify)
 tlmp_add_module_tests(plot)
