@@ -3,7 +3,7 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-file(GLOB tlmp_abstraction_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE tlmp_abstraction_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT tlmp_abstraction_sources)
   return()  # the module is being written
 endif()

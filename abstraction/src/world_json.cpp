@@ -1,5 +1,5 @@
-// World files (DESIGN.md, "World files"): JSON syntax and structure. The JSON is read into a
-// Workspace of plain values here; make_workspace (workspace.cpp) then checks the geometry and
+// World files (docs/worlds.md): JSON syntax and structure. The JSON is read into a
+// Workspace of plain values here; make_workspace (workspace/builder.cpp) then checks the geometry and
 // computes the free space, with the same field paths in its messages.
 
 #include "tlmp/core/json_dom.hpp"

@@ -50,9 +50,10 @@ target_link_libraries(world_fuzzer PRIVATE tlmp::abstraction nlohmann_json::nloh
 target_compile_options(world_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(world_fuzzer PRIVATE -fsanitize=fuzzer)
 # UBSan's vptr check reports the downcasts in CGAL's arrangement iterators (used by the Boolean
-# set operations of workspace.cpp), a known false positive (CGAL/cgal#9140, #5241): turn that
-# one check off for that one translation unit.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/abstraction/src/workspace.cpp
+# set operations of workspace/builder.cpp and the surface sweep of workspace/constraints.cpp), a
+# known false positive (CGAL/cgal#9140, #5241): turn that one check off for those translation units.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/abstraction/src/workspace/builder.cpp
+                            ${PROJECT_SOURCE_DIR}/abstraction/src/workspace/constraints.cpp
                             DIRECTORY ${PROJECT_SOURCE_DIR}/abstraction
                             PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 # Seeds: the example worlds themselves (experiments/worlds/*.json), read in place.

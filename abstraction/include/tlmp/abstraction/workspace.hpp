@@ -2,7 +2,7 @@
 /// \file
 /// The workspace P of the paper (Sec. II): a polygonal boundary with holes, regions of interest
 /// that are the atomic propositions, an initial point and mesh options, read from the JSON world
-/// files of DESIGN.md ("World files") and validated strictly.
+/// files of docs/worlds.md and validated strictly.
 
 #include <Eigen/Core>
 
