@@ -16,7 +16,6 @@
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesher_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_2/Face_badness.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -34,6 +33,7 @@
 #include <utility>
 #include <vector>
 
+#include "tlmp/abstraction/cgal_kernel.hpp"
 #include "tlmp/abstraction/ring_bands.hpp"
 #include "tlmp/abstraction/segment_grid.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
@@ -54,8 +54,8 @@ namespace {
 // choice is therefore Exact_predicates_tag. The price is that a crossing constraint is bent by
 // a few ulp at its intersection vertex, which is why the observation check below allows a
 // tolerance of 1e-9 of the world's size.
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalPoint = K::Point_2;
+using cgal::Epick;
+using CgalPoint = cgal::IPoint;
 
 struct FaceInfo {
   std::uint32_t cell = 0;      // connected set of faces not separated by a constraint
@@ -64,10 +64,10 @@ struct FaceInfo {
 
 constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
 
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
-using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K, CGAL::Delaunay_mesh_face_base_2<K>>;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Epick>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Epick, CGAL::Delaunay_mesh_face_base_2<Epick>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Epick, Tds, CGAL::Exact_predicates_tag>;
 using FaceHandle = Cdt::Face_handle;
 
 using Clock = std::chrono::steady_clock;
@@ -207,7 +207,7 @@ struct RegionShape {
   /// Exact closed containment (CGAL's filtered predicates); nullopt when x is on the boundary.
   std::optional<bool> contains_exactly(const CgalPoint& x) const {
     if (x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y()) return false;
-    switch (CGAL::bounded_side_2(cgal_ring.begin(), cgal_ring.end(), x, K())) {
+    switch (CGAL::bounded_side_2(cgal_ring.begin(), cgal_ring.end(), x, Epick())) {
       case CGAL::ON_BOUNDED_SIDE: return true;
       case CGAL::ON_UNBOUNDED_SIDE: return false;
       default: return std::nullopt;
@@ -316,7 +316,7 @@ std::optional<bool> free_space_contains_exactly(
   bool inside = false;
   for (const auto& rings : pieces) {
     for (std::size_t r = 0; r < rings.size(); ++r) {
-      const auto side = CGAL::bounded_side_2(rings[r].begin(), rings[r].end(), x, K());
+      const auto side = CGAL::bounded_side_2(rings[r].begin(), rings[r].end(), x, Epick());
       if (side == CGAL::ON_BOUNDARY) return std::nullopt;
       // Ring 0 is the outer boundary (x must be inside), the others are holes (x must not be).
       if ((r == 0) != (side == CGAL::ON_BOUNDED_SIDE)) break;

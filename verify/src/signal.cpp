@@ -21,7 +21,6 @@
 #include "tlmp/verify/signal.hpp"
 
 #include <CGAL/Bbox_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
@@ -35,14 +34,17 @@
 #include <utility>
 #include <vector>
 
+#include "tlmp/abstraction/cgal_kernel.hpp"
+
 namespace tlmp::verify {
 namespace {
 
 namespace ab = tlmp::abstraction;
 
 // The filtered predicates of the inexact-constructions kernel are exact on input doubles.
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using IPoint = Kernel::Point_2;
+using cgal::Epick;
+using cgal::ILine;
+using cgal::IPoint;
 using Rational = CGAL::Exact_rational;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -68,7 +70,7 @@ struct Ring {
 
 /// The line of a half-plane a·x + b ≤ 0 of a region; inside is a·x + b < 0.
 struct Line {
-  Kernel::Line_2 line;
+  ILine line;
   Rational a1;
   Rational a2;
   Rational b;
@@ -118,7 +120,7 @@ class Geometry {
       line_of_region.emplace_back();
       for (const ab::HalfPlane& h : region.halfplanes) {
         line_of_region.back().push_back(lines_.size());
-        lines_.push_back(Line{Kernel::Line_2(h.a.x(), h.a.y(), h.b), Rational(h.a.x()), Rational(h.a.y()),
+        lines_.push_back(Line{ILine(h.a.x(), h.a.y(), h.b), Rational(h.a.x()), Rational(h.a.y()),
                               Rational(h.b)});
       }
       regions_.push_back(std::move(shape));
@@ -172,7 +174,7 @@ class Geometry {
 
 State locate(const Ring& ring, const IPoint& p) {
   if (!CGAL::do_overlap(ring.box, p.bbox())) return kOutside;
-  return CGAL::bounded_side_2(ring.vertices.begin(), ring.vertices.end(), p, Kernel());
+  return CGAL::bounded_side_2(ring.vertices.begin(), ring.vertices.end(), p, Epick());
 }
 
 State locate(const Line& line, const IPoint& p) { return -static_cast<State>(line.line.oriented_side(p)); }

@@ -34,7 +34,7 @@ namespace tlmp::abstraction {
 namespace detail {
 namespace {
 
-using EPolygonSet = CGAL::Polygon_set_2<Kernel>;
+using EPolygonSet = CGAL::Polygon_set_2<Epeck>;
 
 /// How a region's part in the free space was found.
 enum class ClipKind : std::uint8_t {

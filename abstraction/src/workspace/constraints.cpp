@@ -4,7 +4,6 @@
 
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Surface_sweep_2_algorithms.h>
 
 #include <algorithm>
@@ -13,14 +12,15 @@
 #include <utility>
 #include <vector>
 
+#include "tlmp/abstraction/cgal_kernel.hpp"
 #include "tlmp/abstraction/workspace.hpp"
 
 namespace tlmp::abstraction {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using EPoint = Kernel::Point_2;
-using ESegment = Kernel::Segment_2;
+using cgal::Epeck;
+using cgal::EPoint;
+using cgal::ESegment;
 
 /// The edges of constraint_segments, in their order.
 std::vector<ConstraintSegment> constraint_edges(const Workspace& w) {
@@ -44,7 +44,7 @@ std::vector<ConstraintSegment> constraint_segments(const Workspace& w) {
   const std::vector<ConstraintSegment> input = constraint_edges(w);
   // Each edge carries its index through the sweep; a piece where edges overlap carries all of
   // theirs.
-  using Traits = CGAL::Arr_consolidated_curve_data_traits_2<CGAL::Arr_segment_traits_2<Kernel>, std::uint32_t>;
+  using Traits = CGAL::Arr_consolidated_curve_data_traits_2<CGAL::Arr_segment_traits_2<Epeck>, std::uint32_t>;
   std::vector<Traits::Curve_2> edges;
   std::vector<EPoint> edge_source;
   for (const auto& [a, b] : input) {
@@ -60,7 +60,7 @@ std::vector<ConstraintSegment> constraint_segments(const Workspace& w) {
   // the triangulation it always had.
   struct Placed {
     std::uint32_t edge;
-    Kernel::FT distance;  // squared, from the edge's first vertex to the piece's near end
+    Epeck::FT distance;  // squared, from the edge's first vertex to the piece's near end
     EPoint from, to;
   };
   std::vector<Placed> placed;

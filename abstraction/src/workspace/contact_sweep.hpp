@@ -415,7 +415,7 @@ inline std::string edge_text(EdgeRef e, std::size_t n) {
 
 /// What is wrong with a polygon whose own edges meet: which vertices or edges, and how.
 inline std::string describe_self_contact(const IRing& ring, const Contact& c) {
-  using Segment = InputKernel::Segment_2;
+  using Segment = Epick::Segment_2;
   const std::size_t n = ring.size();
   if (c.coincident) {
     const auto [i, j] = std::minmax(c.a.index, c.b.index);

@@ -71,14 +71,14 @@ inline ELine halfplane_line(const HalfPlane& h) { return ELine(h.a.x(), h.a.y(),
 /// a non-empty intersection is unbounded): they bound it iff every angular gap between
 /// consecutive normals is below π. Returns such a direction.
 inline std::optional<Point> unbounded_direction(const std::vector<HalfPlane>& halfplanes) {
-  std::vector<Kernel::Direction_2> normals;
+  std::vector<Epeck::Direction_2> normals;
   for (const HalfPlane& h : halfplanes) normals.emplace_back(h.a.x(), h.a.y());
   std::sort(normals.begin(), normals.end());
   normals.erase(std::unique(normals.begin(), normals.end()), normals.end());
   const std::size_t n = normals.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Kernel::Vector_2 u = normals[i].vector();
-    const Kernel::Vector_2 v = normals[(i + 1) % n].vector();
+    const Epeck::Vector_2 u = normals[i].vector();
+    const Epeck::Vector_2 v = normals[(i + 1) % n].vector();
     if (n == 1 || CGAL::orientation(u, v) != CGAL::LEFT_TURN) {
       // The gap after u is at least π: the direction u turned by +90° makes a non-positive
       // product with every normal.

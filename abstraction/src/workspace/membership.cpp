@@ -2,19 +2,18 @@
 // of the free space. Exact: the filtered predicates of the inexact-constructions kernel decide
 // orientations of input doubles exactly.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "tlmp/abstraction/cgal_kernel.hpp"
 #include "tlmp/abstraction/workspace.hpp"
 
 namespace tlmp::abstraction {
 namespace {
 
-using InputKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using IPoint = InputKernel::Point_2;
+using cgal::ILine;
+using cgal::IPoint;
 
 IPoint query_point(const Point& p) { return IPoint(p.x(), p.y()); }
 
@@ -49,7 +48,7 @@ bool piece_contains(const PolygonWithHoles& piece, const Point& x) {
 
 bool halfplanes_contain(const std::vector<HalfPlane>& halfplanes, const Point& x) {
   return std::all_of(halfplanes.begin(), halfplanes.end(), [&](const HalfPlane& h) {
-    return InputKernel::Line_2(h.a.x(), h.a.y(), h.b).oriented_side(query_point(x)) != CGAL::ON_POSITIVE_SIDE;
+    return ILine(h.a.x(), h.a.y(), h.b).oriented_side(query_point(x)) != CGAL::ON_POSITIVE_SIDE;
   });
 }
 

@@ -4,8 +4,6 @@
 // the exact-constructions kernel where new points arise, and the conversions between them and
 // the Workspace's doubles. Included only by the loader's CGAL translation units.
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Polygon_with_holes_2.h>
@@ -14,25 +12,26 @@
 #include <type_traits>
 #include <vector>
 
+#include "tlmp/abstraction/cgal_kernel.hpp"
 #include "tlmp/abstraction/workspace.hpp"
 
 namespace tlmp::abstraction::detail {
 
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using EPoint = Kernel::Point_2;
-using ESegment = Kernel::Segment_2;
-using ELine = Kernel::Line_2;
-using EPolygon = CGAL::Polygon_2<Kernel>;
-using EPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+using cgal::Epeck;
+using cgal::Epick;
+using cgal::ELine;
+using cgal::EPoint;
+using cgal::IPoint;
+
+using EPolygon = CGAL::Polygon_2<Epeck>;
+using EPolygonWithHoles = CGAL::Polygon_with_holes_2<Epeck>;
 /// A closed vertex sequence (the last vertex connects to the first) with exact coordinates.
 using ERing = std::vector<EPoint>;
 /// An exact planar set: polygons with holes whose interiors are pairwise disjoint.
 using Shape = std::vector<EPolygonWithHoles>;
 
-// Input polygons and the membership tests work on doubles: the filtered predicates of the
-// inexact-constructions kernel are exact on them and need no allocation per point.
-using InputKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using IPoint = InputKernel::Point_2;
+// Input polygons work on doubles: the filtered predicates of the inexact-constructions kernel
+// are exact on them and need no allocation per point.
 using IRing = std::vector<IPoint>;
 
 /// A ring of input vertices: the filtered predicates of the inexact-constructions kernel are
