@@ -3,7 +3,7 @@
 find_package(Boost 1.74 REQUIRED)
 # The product search runs its cycle searches on several threads (SearchOptions::threads).
 find_package(Threads REQUIRED)
-file(GLOB tlmp_automata_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE tlmp_automata_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tlmp_automata ${tlmp_automata_sources})
 add_library(tlmp::automata ALIAS tlmp_automata)
 target_include_directories(tlmp_automata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,7 +6,7 @@
 #include <deque>
 #include <limits>
 
-#include "translate_buchi_graph.hpp"
+#include "buchi_graph.hpp"
 
 namespace tlmp::automata::translate_detail {
 

@@ -1,4 +1,4 @@
-#include "translate_support.hpp"
+#include "support.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "gba_automaton.hpp"
+#include "gba.hpp"
+#include "support.hpp"
 #include "tlmp/automata/buchi.hpp"
 #include "tlmp/automata/translate.hpp"
-#include "translate_support.hpp"
 
 namespace tlmp::automata::translate_detail {
 
@@ -54,7 +54,7 @@ void merge_unentered_initial_states(BaGraph& ba, const Guards& guards);
 /// two states).
 void add_joint_initial_state(BaGraph& ba, const Guards& guards);
 
-/// Reduction by direct simulation (translate_simulation.cpp): mutually simulating states
+/// Reduction by direct simulation (simulation.cpp): mutually simulating states
 /// merged, edges to "little brothers" and strictly simulated initial states dropped. Skipped
 /// (false) when the automaton is too large for the quadratic relation. Returns whether it
 /// changed ba.

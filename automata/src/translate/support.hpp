@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Private to the LTL → Büchi translator (translate*.cpp): guards under the exclusive-group
+/// Private to the LTL → Büchi translator (automata/src/translate/): guards under the exclusive-group
 /// assumption, fixed-width bit sets of alternating-automaton states, strongly connected
 /// components of index graphs and the size limits every stage checks.
 

@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "support.hpp"
 #include "tlmp/automata/buchi.hpp"
 #include "tlmp/automata/translate.hpp"
-#include "translate_support.hpp"
-#include "vwaa_automaton.hpp"
+#include "vwaa.hpp"
 
 namespace tlmp::automata::translate_detail {
 

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <bit>
 
-#include "translate_buchi_graph.hpp"
+#include "buchi_graph.hpp"
 
 namespace tlmp::automata::translate_detail {
 

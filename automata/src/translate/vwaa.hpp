@@ -9,10 +9,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "support.hpp"
 #include "tlmp/automata/buchi.hpp"
 #include "tlmp/automata/translate.hpp"
 #include "tlmp/logic/formula.hpp"
-#include "translate_support.hpp"
 
 namespace tlmp::automata::translate_detail {
 

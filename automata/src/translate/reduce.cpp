@@ -6,7 +6,7 @@
 #include <map>
 #include <tuple>
 
-#include "translate_buchi_graph.hpp"
+#include "buchi_graph.hpp"
 
 namespace tlmp::automata::translate_detail {
 

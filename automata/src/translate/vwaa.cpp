@@ -8,7 +8,7 @@
 #include <optional>
 #include <utility>
 
-#include "vwaa_automaton.hpp"
+#include "vwaa.hpp"
 
 namespace tlmp::automata::translate_detail {
 

@@ -1,8 +1,8 @@
 // LTL → Büchi translation after Gastin & Oddoux, "Fast LTL to Büchi automata translation"
 // (CAV 2001), the algorithm of LTL2BA: formula → very weak alternating automaton (Sec. 3,
-// translate_vwaa.cpp) → transition-based generalized Büchi automaton (Sec. 4, translate_gba.cpp)
-// → Büchi automaton (Sec. 5, translate_degeneralize.cpp), simplifying at every stage
-// (translate_reduce.cpp), then a reduction by direct simulation (translate_simulation.cpp).
+// vwaa.cpp) → transition-based generalized Büchi automaton (Sec. 4, gba.cpp)
+// → Büchi automaton (Sec. 5, degeneralize.cpp), simplifying at every stage
+// (reduce.cpp), then a reduction by direct simulation (simulation.cpp).
 
 #include "tlmp/automata/translate.hpp"
 
@@ -13,12 +13,12 @@
 #include <unordered_map>
 #include <utility>
 
-#include "gba_automaton.hpp"
+#include "buchi_graph.hpp"
+#include "gba.hpp"
+#include "support.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/rewrite.hpp"
-#include "translate_buchi_graph.hpp"
-#include "translate_support.hpp"
-#include "vwaa_automaton.hpp"
+#include "vwaa.hpp"
 
 namespace tlmp::automata {
 
@@ -37,7 +37,7 @@ struct Prepared {
 };
 
 /// Puts recurrences in the form the VWAA has a one-state construction for (G F f, see
-/// translate_vwaa.cpp), on the NNF:
+/// vwaa.cpp), on the NNF:
 /// - G(f1 & … & e & …) = G(f1 & …) & G e: G distributes over &, and the simplifier merges G's
 ///   (G F a & G F b becomes G(F a & F b)) because that shrinks the formula;
 /// - for a pure eventuality e (e ≡ F e, Etessami–Holzmann), G e = G F e, and inside G F:

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "gba_automaton.hpp"
+#include "gba.hpp"
 
 namespace tlmp::automata::translate_detail {
 
