@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "support/property.hpp"
+#include "tlmp/logic/parse.hpp"
+#include "tlmp/logic/print.hpp"
 
 using namespace tlmp::abstraction;
 
@@ -356,30 +358,36 @@ TEST_CASE("polygons are normalised to counter-clockwise, free-space holes clockw
 
 // ---- regions ----
 
-TEST_CASE("region names must be identifiers that the LTL parser reads back as themselves") {
+TEST_CASE("region names: any name a formula can write, quoted where the LTL parser would misread it") {
   auto named = [](const std::string& name) {
     return box_world(R"("regions": [{"name": ")" + name + R"(", "polygon": [[1,1],[2,1],[2,2]]}])");
   };
+  // Names without a spelling in a formula: a quoted name cannot be empty and ends at '"' or a
+  // newline.
+  const std::string no_spelling =
+      " cannot name an atomic proposition: a formula cannot write a name holding '\"' or a newline (a quoted "
+      "name ends there)";
   check_messages({
-      {named("my area"), "world.json: regions[0].name: \"my area\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named("1st"), "world.json: regions[0].name: \"1st\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named(""), "world.json: regions[0].name: \"\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named("caf\\u00e9"), "world.json: regions[0].name: \"caf\\xc3\\xa9\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named("Fa"), "world.json: regions[0].name: \"Fa\" cannot name an atomic proposition: the LTL parser reads it as \"F a\""},
-      {named("GFx"), "world.json: regions[0].name: \"GFx\" cannot name an atomic proposition: the LTL parser reads it as \"G F x\""},
-      {named("Xroom"), "world.json: regions[0].name: \"Xroom\" cannot name an atomic proposition: the LTL parser reads it as \"X room\""},
-      {named("true"), "world.json: regions[0].name: \"true\" cannot name an atomic proposition: the LTL parser reads it as the constant true"},
-      {named("false"), "world.json: regions[0].name: \"false\" cannot name an atomic proposition: the LTL parser reads it as the constant false"},
+      {named(""), "world.json: regions[0].name: \"\" cannot name an atomic proposition: the name is empty"},
+      {named("say \\\"hi\\\""), "world.json: regions[0].name: \"say \\\"hi\\\"\"" + no_spelling},
+      {named("two\\nlines"), "world.json: regions[0].name: \"two\\x0alines\"" + no_spelling},
   });
-  for (const char* op : {"X", "F", "G", "U", "R", "V", "W", "M"}) {
-    INFO(op);
-    CHECK(error_of(named(op)) == std::string("world.json: regions[0].name: \"") + op +
-                                     "\" cannot name an atomic proposition: the LTL parser reads it as an operator");
-  }
-  // Names the parser takes as one proposition.
-  for (const char* ok : {"area1", "_x", "F1", "G0x", "X9", "aUb", "Ux", "Mx", "Room_2", "f", "g", "x", "TRUE"}) {
+  // Names the parser reads bare as themselves, and names formulas must quote: run-together
+  // operators (Goal is G oal), keywords, operator letters, non-identifiers.
+  for (const char* ok : {"area1", "_x", "F1", "G0x", "X9", "aUb", "Ux", "Mx", "Room_2", "f", "g", "x", "TRUE",
+                         "Goal", "Fridge", "Xray", "Fa", "GFx", "Xroom", "true", "false", "X", "F", "G", "U",
+                         "R", "V", "W", "M", "my area", "1st", "x->y", "a'b"}) {
     INFO(ok);
     CHECK(parse(named(ok)).regions.at(0).name == ok);
+  }
+  CHECK(parse(named("back\\\\slash")).regions.at(0).name == "back\\slash");
+  CHECK(parse(named("caf\\u00e9")).regions.at(0).name == "caf\xc3\xa9");
+  // Every accepted name reads back from a formula as printed (quoted where needed).
+  for (const char* name : {"Goal", "GFx", "true", "my area", "1st", "area1"}) {
+    INFO(name);
+    const tlmp::logic::Formula p = tlmp::logic::Formula::ap(name);
+    CHECK(tlmp::logic::parse_formula_or_throw(tlmp::logic::to_string(tlmp::logic::Formula::F(p))) ==
+          tlmp::logic::Formula::F(p));
   }
 }
 

@@ -9,7 +9,7 @@
 
 namespace tlmp::abstraction::detail {
 
-/// Refuses a region name that the LTL parser cannot read back as that proposition, and
+/// Refuses a region name that no formula can write (region_name_problem), and
 /// duplicate names; the paths are those of the world file (`regions[i].name`).
 void check_region_names(const std::vector<Region>& regions, const Reporter& report);
 
