@@ -899,3 +899,40 @@ TEST_CASE("refinement that needs too many vertices stops at its limit with a Tri
   CHECK_THROWS_WITH(triangulate(gap, size_only), Catch::Contains("mesh refinement stopped at its vertex limit") &&
                                                      Catch::Contains(" long, at (5.") && Catch::Contains(", 3.5"));
 }
+
+TEST_CASE("rings closed by repeating their first vertex triangulate as the same world without the repeats") {
+  const std::filesystem::path worlds = std::filesystem::path(TLMP_BENCHMARKS_DIR) / ".." / "worlds";
+  for (const char* name : {"example1.json", "office.json"}) {
+    INFO(name);
+    const Workspace open_rings = load_world(worlds / name);
+    // The same world with every given ring closed (GeoJSON's habit), written and read back.
+    Workspace closed = open_rings;
+    auto close = [](Polygon& ring) { ring.push_back(ring.front()); };
+    close(closed.boundary);
+    for (Polygon& hole : closed.holes) close(hole);
+    for (Region& r : closed.regions)
+      if (r.halfplanes.empty()) close(r.polygon);
+    const std::string json = world_to_json(closed);
+    const Workspace read = parse_world(json, name);
+    CHECK(read.boundary == open_rings.boundary);
+    CHECK(read.holes == open_rings.holes);
+    REQUIRE(read.regions.size() == open_rings.regions.size());
+    for (std::size_t r = 0; r < read.regions.size(); ++r) CHECK(read.regions[r].polygon == open_rings.regions[r].polygon);
+    // make_workspace accepts closed rings alike.
+    CHECK(make_workspace(closed).boundary == open_rings.boundary);
+
+    const MeshOptions mesh = open_rings.mesh;
+    const Triangulation a = triangulate(open_rings, mesh);
+    const Triangulation b = triangulate(read, mesh);
+    CHECK(a.vertices() == b.vertices());
+    REQUIRE(a.num_triangles() == b.num_triangles());
+    for (std::size_t i = 0; i < a.num_triangles(); ++i) {
+      const Triangle& s = a.triangles()[i];
+      const Triangle& u = b.triangles()[i];
+      CHECK(s.vertex == u.vertex);
+      CHECK(s.neighbour == u.neighbour);
+      CHECK(s.label == u.label);
+    }
+    CHECK(a.label_sets() == b.label_sets());
+  }
+}

@@ -237,9 +237,13 @@ TEST_CASE("degenerate polygons are rejected with the vertex or polygon at fault"
       {R"({"boundary": [[0,0],[1,0],[1,-1e300]]})",
        "world.json: boundary[2]: coordinate -1e+300 is out of range (at most 1e9 in absolute value)"},
       {R"({"boundary": [[0,0],[1,0],[1,0],[1,1]]})", "world.json: boundary[2]: repeated consecutive vertex"},
-      {R"({"boundary": [[0,0],[1,0],[1,1],[0,0]]})",
+      // A ring closed by repeating its first vertex loses that repeat; the rest is checked as given.
+      {R"({"boundary": [[0,0],[1,0],[0,0]]})",
+       "world.json: boundary: a polygon needs at least 3 vertices, got 2 (besides the last, which repeats the first)"},
+      {R"({"boundary": [[0,0],[1,0],[1,1],[0,0],[0,0]]})",
        "world.json: boundary[3]: repeated consecutive vertex (the last vertex equals the first; polygons close "
        "implicitly)"},
+      {R"({"boundary": [[0,0],[1,0],[1,1],[1,1],[0,0]]})", "world.json: boundary[3]: repeated consecutive vertex"},
       {R"({"boundary": [[0,0],[1,1],[3,3]]})", "world.json: boundary: zero area (all vertices are collinear)"},
       {box_world(R"("holes": [[[1,1],[2,1],[2,2]], [[3,3],[4,3],[4,3],[3,4]]])"),
        "world.json: holes[1][2]: repeated consecutive vertex"},
@@ -807,11 +811,18 @@ TEST_CASE("property: polygon validation agrees with a brute-force simplicity tes
     Workspace w;
     for (const IPoint& q : p) w.boundary.emplace_back(static_cast<double>(q[0]), static_cast<double>(q[1]));
     const std::string message = error_of(w);
-    bool repeated = false;
-    for (int i = 0; i < n; ++i) repeated = repeated || p[i] == p[(i + 1) % n];
-    bool collinear = true;
-    for (int i = 2; i < n; ++i) collinear = collinear && orient(p[0], p[1], p[i]) == 0;
     RC_LOG() << message << "\n";
+    // A ring written closed loses the repeat of its first vertex, then is checked as given.
+    if (p.back() == p.front()) p.pop_back();
+    const int m = static_cast<int>(p.size());
+    if (m < 3) {
+      RC_ASSERT(message.find("a polygon needs at least 3 vertices") != std::string::npos);
+      return;
+    }
+    bool repeated = false;
+    for (int i = 0; i < m; ++i) repeated = repeated || p[i] == p[(i + 1) % m];
+    bool collinear = true;
+    for (int i = 2; i < m; ++i) collinear = collinear && orient(p[0], p[1], p[i]) == 0;
     if (repeated) {
       RC_ASSERT(message.find("repeated consecutive vertex") != std::string::npos);
     } else if (collinear) {

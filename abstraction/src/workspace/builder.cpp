@@ -50,7 +50,8 @@ class WorkspaceBuilder {
   Workspace build();
 
  private:
-  IRing checked_vertices(const std::string& path, const Polygon& polygon) const;
+  static bool drop_closing_vertex(Polygon& polygon);
+  IRing checked_vertices(const std::string& path, Polygon& polygon) const;
   void check_simple(const std::string& path, const IRing& ring) const;
   static void orient_counter_clockwise(IRing& ring, Polygon& polygon);
   void check_boundary_and_holes();
@@ -94,9 +95,20 @@ class WorkspaceBuilder {
   std::vector<std::optional<Shape>> clipped_exact_;
 };
 
-IRing WorkspaceBuilder::checked_vertices(const std::string& path, const Polygon& polygon) const {
+bool WorkspaceBuilder::drop_closing_vertex(Polygon& polygon) {
+  // Rings close implicitly; GeoJSON and shapely write them closed, repeating the first vertex
+  // at the end. Only that one exact repeat is dropped: whatever remains is checked as given.
+  if (polygon.size() < 2 || polygon.back() != polygon.front()) return false;
+  polygon.pop_back();
+  return true;
+}
+
+IRing WorkspaceBuilder::checked_vertices(const std::string& path, Polygon& polygon) const {
+  const bool closed = drop_closing_vertex(polygon);
   const std::size_t n = polygon.size();
-  if (n < 3) report_.fail(path, "a polygon needs at least 3 vertices, got " + std::to_string(n));
+  if (n < 3)
+    report_.fail(path, "a polygon needs at least 3 vertices, got " + std::to_string(n) +
+                           (closed ? " (besides the last, which repeats the first)" : ""));
   for (std::size_t i = 0; i < n; ++i)
     if (!within_range(polygon[i])) check_point(report_, element_path(path, i), polygon[i]);
   for (std::size_t i = 1; i < n; ++i)
