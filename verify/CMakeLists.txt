@@ -14,7 +14,7 @@ target_include_directories(tlmp_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 # libraries do not.
 target_link_libraries(tlmp_verify PUBLIC tlmp::hybrid tlmp::planning tlmp::abstraction
                       tlmp::automata tlmp::logic tlmp::core
-                      PRIVATE CGAL::CGAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                      PRIVATE $<BUILD_INTERFACE:tlmp::cgal_kernel> CGAL::CGAL
+                              $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               $<BUILD_INTERFACE:tlmp::json_dom> $<BUILD_INTERFACE:tlmp::options>)
 target_compile_features(tlmp_verify PUBLIC cxx_std_20)
-target_compile_definitions(tlmp_verify PRIVATE CGAL_DEBUG)  # as tlmp::abstraction (see there)

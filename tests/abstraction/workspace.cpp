@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "support/property.hpp"
+#include "tlmp/logic/parse.hpp"
+#include "tlmp/logic/print.hpp"
 
 using namespace tlmp::abstraction;
 
@@ -235,9 +237,13 @@ TEST_CASE("degenerate polygons are rejected with the vertex or polygon at fault"
       {R"({"boundary": [[0,0],[1,0],[1,-1e300]]})",
        "world.json: boundary[2]: coordinate -1e+300 is out of range (at most 1e9 in absolute value)"},
       {R"({"boundary": [[0,0],[1,0],[1,0],[1,1]]})", "world.json: boundary[2]: repeated consecutive vertex"},
-      {R"({"boundary": [[0,0],[1,0],[1,1],[0,0]]})",
+      // A ring closed by repeating its first vertex loses that repeat; the rest is checked as given.
+      {R"({"boundary": [[0,0],[1,0],[0,0]]})",
+       "world.json: boundary: a polygon needs at least 3 vertices, got 2 (besides the last, which repeats the first)"},
+      {R"({"boundary": [[0,0],[1,0],[1,1],[0,0],[0,0]]})",
        "world.json: boundary[3]: repeated consecutive vertex (the last vertex equals the first; polygons close "
        "implicitly)"},
+      {R"({"boundary": [[0,0],[1,0],[1,1],[1,1],[0,0]]})", "world.json: boundary[3]: repeated consecutive vertex"},
       {R"({"boundary": [[0,0],[1,1],[3,3]]})", "world.json: boundary: zero area (all vertices are collinear)"},
       {box_world(R"("holes": [[[1,1],[2,1],[2,2]], [[3,3],[4,3],[4,3],[3,4]]])"),
        "world.json: holes[1][2]: repeated consecutive vertex"},
@@ -356,30 +362,36 @@ TEST_CASE("polygons are normalised to counter-clockwise, free-space holes clockw
 
 // ---- regions ----
 
-TEST_CASE("region names must be identifiers that the LTL parser reads back as themselves") {
+TEST_CASE("region names: any name a formula can write, quoted where the LTL parser would misread it") {
   auto named = [](const std::string& name) {
     return box_world(R"("regions": [{"name": ")" + name + R"(", "polygon": [[1,1],[2,1],[2,2]]}])");
   };
+  // Names without a spelling in a formula: a quoted name cannot be empty and ends at '"' or a
+  // newline.
+  const std::string no_spelling =
+      " cannot name an atomic proposition: a formula cannot write a name holding '\"' or a newline (a quoted "
+      "name ends there)";
   check_messages({
-      {named("my area"), "world.json: regions[0].name: \"my area\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named("1st"), "world.json: regions[0].name: \"1st\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named(""), "world.json: regions[0].name: \"\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named("caf\\u00e9"), "world.json: regions[0].name: \"caf\\xc3\\xa9\" is not an identifier ([a-zA-Z_][a-zA-Z0-9_]*)"},
-      {named("Fa"), "world.json: regions[0].name: \"Fa\" cannot name an atomic proposition: the LTL parser reads it as \"F a\""},
-      {named("GFx"), "world.json: regions[0].name: \"GFx\" cannot name an atomic proposition: the LTL parser reads it as \"G F x\""},
-      {named("Xroom"), "world.json: regions[0].name: \"Xroom\" cannot name an atomic proposition: the LTL parser reads it as \"X room\""},
-      {named("true"), "world.json: regions[0].name: \"true\" cannot name an atomic proposition: the LTL parser reads it as the constant true"},
-      {named("false"), "world.json: regions[0].name: \"false\" cannot name an atomic proposition: the LTL parser reads it as the constant false"},
+      {named(""), "world.json: regions[0].name: \"\" cannot name an atomic proposition: the name is empty"},
+      {named("say \\\"hi\\\""), "world.json: regions[0].name: \"say \\\"hi\\\"\"" + no_spelling},
+      {named("two\\nlines"), "world.json: regions[0].name: \"two\\x0alines\"" + no_spelling},
   });
-  for (const char* op : {"X", "F", "G", "U", "R", "V", "W", "M"}) {
-    INFO(op);
-    CHECK(error_of(named(op)) == std::string("world.json: regions[0].name: \"") + op +
-                                     "\" cannot name an atomic proposition: the LTL parser reads it as an operator");
-  }
-  // Names the parser takes as one proposition.
-  for (const char* ok : {"area1", "_x", "F1", "G0x", "X9", "aUb", "Ux", "Mx", "Room_2", "f", "g", "x", "TRUE"}) {
+  // Names the parser reads bare as themselves, and names formulas must quote: run-together
+  // operators (Goal is G oal), keywords, operator letters, non-identifiers.
+  for (const char* ok : {"area1", "_x", "F1", "G0x", "X9", "aUb", "Ux", "Mx", "Room_2", "f", "g", "x", "TRUE",
+                         "Goal", "Fridge", "Xray", "Fa", "GFx", "Xroom", "true", "false", "X", "F", "G", "U",
+                         "R", "V", "W", "M", "my area", "1st", "x->y", "a'b"}) {
     INFO(ok);
     CHECK(parse(named(ok)).regions.at(0).name == ok);
+  }
+  CHECK(parse(named("back\\\\slash")).regions.at(0).name == "back\\slash");
+  CHECK(parse(named("caf\\u00e9")).regions.at(0).name == "caf\xc3\xa9");
+  // Every accepted name reads back from a formula as printed (quoted where needed).
+  for (const char* name : {"Goal", "GFx", "true", "my area", "1st", "area1"}) {
+    INFO(name);
+    const tlmp::logic::Formula p = tlmp::logic::Formula::ap(name);
+    CHECK(tlmp::logic::parse_formula_or_throw(tlmp::logic::to_string(tlmp::logic::Formula::F(p))) ==
+          tlmp::logic::Formula::F(p));
   }
 }
 
@@ -799,11 +811,18 @@ TEST_CASE("property: polygon validation agrees with a brute-force simplicity tes
     Workspace w;
     for (const IPoint& q : p) w.boundary.emplace_back(static_cast<double>(q[0]), static_cast<double>(q[1]));
     const std::string message = error_of(w);
-    bool repeated = false;
-    for (int i = 0; i < n; ++i) repeated = repeated || p[i] == p[(i + 1) % n];
-    bool collinear = true;
-    for (int i = 2; i < n; ++i) collinear = collinear && orient(p[0], p[1], p[i]) == 0;
     RC_LOG() << message << "\n";
+    // A ring written closed loses the repeat of its first vertex, then is checked as given.
+    if (p.back() == p.front()) p.pop_back();
+    const int m = static_cast<int>(p.size());
+    if (m < 3) {
+      RC_ASSERT(message.find("a polygon needs at least 3 vertices") != std::string::npos);
+      return;
+    }
+    bool repeated = false;
+    for (int i = 0; i < m; ++i) repeated = repeated || p[i] == p[(i + 1) % m];
+    bool collinear = true;
+    for (int i = 2; i < m; ++i) collinear = collinear && orient(p[0], p[1], p[i]) == 0;
     if (repeated) {
       RC_ASSERT(message.find("repeated consecutive vertex") != std::string::npos);
     } else if (collinear) {
