@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "tlmp/abstraction/world_names.hpp"
 #include "tlmp/automata/emptiness.hpp"
 
 namespace tlmp::planning {
@@ -104,17 +105,6 @@ Scene load_scene(const std::filesystem::path& world_file, const MeshOverrides& o
   return make_scene(std::move(world), overrides, world_file.string());
 }
 
-std::vector<std::string> unknown_propositions(const ab::Workspace& world, logic::Formula phi,
-                                              const std::string& label) {
-  std::vector<std::string> messages;
-  for (const logic::Formula& ap : phi.aps()) {
-    const bool known = std::any_of(world.regions.begin(), world.regions.end(),
-                                   [&](const ab::Region& r) { return r.name == ap.ap_name(); });
-    if (!known) messages.push_back(ap.ap_name() + " is not a region of " + label + ": it is false everywhere");
-  }
-  return messages;
-}
-
 struct Task::Impl {
   std::shared_ptr<const Scene> scene;
   logic::Formula phi;
@@ -143,7 +133,7 @@ Task::Task(std::shared_ptr<const Scene> scene, logic::Formula phi, const TaskOpt
   auto clock = Clock::now();
   m.b.emplace(au::translate(phi, m.translate));
   m.seconds.translate = seconds_since(clock);
-  m.warnings = unknown_propositions(m.scene->world, phi, m.scene->label);
+  m.warnings = ab::unknown_proposition_messages(m.scene->triangulation.region_names(), phi, m.scene->label);
   m.planner.emplace(m.scene->triangulation, *m.b, m.start, options.plan);
   m.plan = m.planner->plan();
   refine_diagnosis(m.plan, m.scene->triangulation, phi, m.translate, m.start);

@@ -46,6 +46,14 @@ const std::string kNoInitial = R"({"boundary": [[0,0],[4,0],[4,4],[0,4]],
 
 std::string room() { return write_file("room.json", kRoom).string(); }
 
+/// A region whose name the LTL parser misreads unquoted ("Goal" is G oal), in a closed ring
+/// (the first vertex repeated at the end, as GeoJSON writes it).
+const std::string kGoal = R"({
+  "boundary": [[0,0],[6,0],[6,4],[0,4],[0,0]],
+  "regions": [{"name": "Goal", "polygon": [[4,1],[5,1],[5,2],[4,2],[4,1]]}],
+  "initial": [1, 1]
+})";
+
 json plan_json(const std::vector<std::string>& args, int expected_status = 0) {
   std::vector<std::string> all = {"plan", "--json"};
   all.insert(all.end(), args.begin(), args.end());
@@ -269,4 +277,16 @@ TEST_CASE("the accepting-cycle searches give the same plan on any number of thre
   }
   const Run help = tlmp({"plan", "--help"});
   CHECK_THAT(help.out, Catch::Contains("--max-cycle-work") && Catch::Contains("--threads"));
+}
+
+TEST_CASE("a region that formulas must quote plans quoted, and unquoted the warning says so") {
+  const std::string world = write_file("goal.json", kGoal).string();
+  const Run quoted = tlmp({"plan", world, "F \"Goal\"", "--json"});
+  CHECK(quoted.status == 0);
+  CHECK(quoted.err.empty());
+  // Unquoted, F Goal is F G oal: oal is no region, the plan is none, and the warning names the fix.
+  const Run unquoted = tlmp({"plan", world, "F Goal", "--json"});
+  CHECK(unquoted.status == 1);
+  CHECK_THAT(unquoted.err, Catch::Contains("oal is not a region of") &&
+                               Catch::Contains("the region \"Goal\" must be quoted in formulas"));
 }

@@ -143,7 +143,8 @@ class Task {
   /// although φ is satisfiable, the world, not φ, is to blame: the diagnosis is then made with
   /// the automaton without groups.
   const Plan& plan() const;
-  /// One sentence per proposition of φ that names no region of the world.
+  /// One sentence per proposition of φ that names no region of the world, with the hint to
+  /// quote a region name the parser misread (abstraction::unknown_proposition_messages).
   const std::vector<std::string>& warnings() const;
   /// How long the stages took (the product's and the search's times are in plan().stats).
   const TaskTimes& seconds() const;
@@ -156,10 +157,5 @@ class Task {
 /// load_scene(world_file, options.mesh), then Task(scene, phi, options).
 Task load_task(const std::filesystem::path& world_file, logic::Formula phi,
                const TaskOptions& options = {});
-
-/// One sentence per proposition of φ that names no region of `world` ("NAME is not a region
-/// of LABEL: it is false everywhere"), in the order of φ's propositions.
-std::vector<std::string> unknown_propositions(const abstraction::Workspace& world,
-                                              logic::Formula phi, const std::string& label);
 
 }  // namespace tlmp::planning
