@@ -17,6 +17,25 @@ option(TLMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(TLMP_BUILD_TESTS "Build the Catch2 test executables" ON)
 option(TLMP_BUILD_BENCHMARKS "Build the Google Benchmark drivers in experiments/bench" ON)
 option(TLMP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(TLMP_BUILD_PYTHON "Build the Python package tlmp when pybind11 and Python are found" ON)
+
+# The Python package (python/, docs/python.md): an extension module is a shared object, so the
+# static libraries it links must be position independent; found before the modules are added.
+# Not under the sanitizers: a sanitized module needs libasan preloaded into the interpreter.
+set(tlmp_python OFF)
+if(TLMP_BUILD_PYTHON AND NOT TLMP_BUILD_FUZZERS AND NOT TLMP_SANITIZE)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    set(tlmp_python ON)
+  else()
+    message(STATUS "tlmp: Python 3 development files or pybind11 not found: the Python package "
+                   "is not built (scripts/install-deps installs them)")
+  endif()
+endif()
 
 # Every target of the project gets the same warning and sanitizer flags through this interface.
 # The targets link it as $<BUILD_INTERFACE:tlmp::options>: the flags (-Werror among them) are
@@ -44,6 +63,9 @@ add_subdirectory(planning)
 add_subdirectory(hybrid)
 add_subdirectory(verify)
 add_subdirectory(cli)
+if(tlmp_python)
+  add_subdirectory(python)
+endif()
 include(cmake/install.cmake)
 
 if(TLMP_BUILD_TESTS)
