@@ -1,4 +1,4 @@
-// tlmp: the command line (DESIGN.md, "Command line"). Exit status 0 on success, 1 for a
+// tlmp: the command line (docs/cli.md). Exit status 0 on success, 1 for a
 // definite negative answer, 2 for bad usage or bad input with `tlmp: error: …` on stderr.
 #include <CLI/CLI.hpp>
 

@@ -11,7 +11,7 @@ if(TARGET tlmp::abstraction)
   target_link_libraries(bench_triangulate PRIVATE tlmp::abstraction tlmp::options)
 endif()
 
-# Planning on the product D' x B (issue 5): grids and random worlds of 10^2 … 10^6 triangles,
+# Planning on the product D' x B: grids and random worlds of 10^2 … 10^6 triangles,
 # four tasks, hops and length costs; a driver printing Markdown tables, one child process per
 # case so that each peak memory figure is its own (docs/bench_plan.md).
 if(TARGET tlmp::planning)

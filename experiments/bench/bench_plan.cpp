@@ -1,4 +1,4 @@
-// bench_plan: planning on the product A = D' × B (paper Sec. V; issue 5, item 6) on grids and
+// bench_plan: planning on the product A = D' × B (paper Sec. V) on grids and
 // random worlds from 10^2 to 10^6 triangles, for four tasks and the two cost models. Prints one
 // Markdown table per task and a summary line for the two targets:
 //   - the 100 × 100-grid coverage task, product + search, under 20 ms;
@@ -95,7 +95,7 @@ constexpr std::string_view kThpTunable = "glibc.malloc.hugetlb=1";
 /// The cost model `length` is measured up to this many (nominal) triangles.
 constexpr double kLengthUpTo = 1e5;
 /// P_MAS_TG (Python, networkx) on the 100 × 100 grid, coverage task, 160,000 product states,
-/// as measured on the project machine when issue 5 was filed (not rerun here).
+/// as measured by the P_MAS_TG authors' setup on an earlier project machine (not rerun here).
 constexpr double kPmasTgSeconds = 19;
 
 struct Task {
@@ -760,7 +760,7 @@ void print_summary(const std::map<Key, Outcome>& results) {
   if (const Measured* m = find(WorldKind::Grid, 71)) {
     std::printf("- P_MAS_TG's 100 × 100 grid has 10,000 cells, 160,000 product states: the same size here is the "
                 "71 × 71 grid (%zu triangles, %zu product states), product + search %s ms, Planner %s ms — "
-                "%.0f× faster than P_MAS_TG's %.0f s (measured on the project machine of issue 5).\n",
+                "%.0f× faster than P_MAS_TG's %.0f s (measured earlier, not rerun: P_MAS_TG is no Debian package).\n",
                 m->triangles, m->product_states, ms(m->product_plus_search()).c_str(), ms(m->planner_s).c_str(),
                 kPmasTgSeconds / m->planner_s, kPmasTgSeconds);
   }

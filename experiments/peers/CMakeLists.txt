@@ -1,4 +1,4 @@
-# Peers of tlmp run side by side with it (issue 8, item 3). ompl_ltl: OMPL's LTLPlanner
+# Peers of tlmp run side by side with it. ompl_ltl: OMPL's LTLPlanner
 # (Debian libompl-dev 1.5) on tlmp's own triangulation, next to tlmp's certified plan and
 # closed-loop trajectory (docs/peers-ompl.md). Built only when OMPL is installed; without it
 # this folder builds nothing.

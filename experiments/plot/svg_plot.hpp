@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A small SVG line-chart writer for the experiments' figures (issue 8): axes with ticks and
+/// A small SVG line-chart writer for the experiments' figures: axes with ticks and
 /// units, linear or logarithmic scales, one polyline with markers per series, a legend. And
 /// the CSV reading that turns an experiment's CSV file into a chart.
 

@@ -1,4 +1,4 @@
-// Why a task has no plan (issue 5, item 2): the formula alone, the propositions out of reach,
+// Why a task has no plan: the formula alone, the propositions out of reach,
 // the label sets that exist, or the way the regions are connected — each tested on a model
 // that abstracts a little less than the previous one, so the first that fails is the cause.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The command-line contract (DESIGN.md, "Command line"): outputs, --json, exit statuses 0/1/2
+// The command-line contract (docs/cli.md): outputs, --json, exit statuses 0/1/2
 // and `tlmp: error: …` messages, run against the real binary.
 #include <catch2/catch.hpp>
 #include "support/run_tlmp.hpp"

@@ -1,4 +1,4 @@
-// Campaigns (issue 7, item 4): shards, CSV, random worlds, and a small campaign whose every case
+// Campaigns: shards, CSV, random worlds, and a small campaign whose every case
 // must pass its properties — the independent checkers agreeing on random worlds, formulas and
 // adversaries.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Verification campaigns (issue 7, item 4): one case = a random world, a random satisfiable
+// Verification campaigns: one case = a random world, a random satisfiable
 // formula over its regions and a random adversary, planned, executed in closed loop and checked
 // by the module's independent checkers. Random numbers are drawn from std::mt19937_64 by hand
 // (not through the implementation-defined standard distributions), so a seed gives the same

@@ -2,9 +2,8 @@
 /// \file
 /// Point-in-ring tests for rings of any size: the crossing-number test with the ring's edges
 /// bucketed in horizontal bands, so that a query reads only the edges spanning its ordinate.
-/// The triangulation's observation check probes every triangle against every region; with a
-/// scan of the ring per probe it was quadratic in a region's vertex count (a 32,000-gon:
-/// 74 s). See docs/abstraction.md.
+/// The triangulation's observation check probes every triangle against every region; a scan of
+/// the ring per probe would make it quadratic in a region's vertex count (docs/abstraction.md).
 
 #include <cstddef>
 #include <cstdint>

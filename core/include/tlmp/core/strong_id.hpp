@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Strong integer ids (STYLE.md: "Ids are strong integer types"): a Büchi state id and a
-/// triangle id are different types, so they cannot be swapped by mistake, yet they cost one
-/// integer and index vectors directly through `index()`.
+/// Strong integer ids: a Büchi state id and a triangle id are different types, so they cannot
+/// be swapped by mistake, yet they cost one integer and index vectors directly through
+/// `index()`.
 
 #include <compare>
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Parsing LTL formulas in the spellings of Spot, LTL2BA and SPIN (DESIGN.md, "Command line").
+/// Parsing LTL formulas in the spellings of Spot, LTL2BA and SPIN (README "Formula syntax").
 ///
 /// Grammar, loosest to tightest binding:
 ///   f ::= f <-> f            (`<->`, `<=>`; right-associative)

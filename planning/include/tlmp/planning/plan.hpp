@@ -163,7 +163,7 @@ automata::LetteredSystem planning_system(const abstraction::Triangulation& t,
                                          const automata::Buchi& b, abstraction::Point x0,
                                          CostModel cost);
 
-/// Why no plan for `b` exists from x0 (issue 5, item 2), cheapest explanation first: L(B) = ∅
+/// Why no plan for `b` exists from x0, cheapest explanation first: L(B) = ∅
 /// (FormulaUnsatisfiable); else, when even the complete graph over the label sets present in
 /// x0's connected component (starting with T(x0)'s) admits no accepting run: the propositions
 /// of `b` that label no triangle there (UnreachablePropositions) or, when none is missing,
