@@ -2,7 +2,7 @@
 # crossings, the open-loop controller (Algorithms 1–2) and the closed-loop supervisor
 # (Algorithm 3) under an adversary. SUNDIALS only inside .cpp files.
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
-file(GLOB tlmp_hybrid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE tlmp_hybrid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT tlmp_hybrid_sources)
   return()  # the module is being written
 endif()

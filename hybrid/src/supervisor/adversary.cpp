@@ -1,5 +1,7 @@
-// The adversary's space and schedule (Definition 1); see adversary.hpp.
+// The adversary's space, schedule and targets (Definition 1); see adversary.hpp.
 #include "adversary.hpp"
+
+#include "common.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +12,6 @@
 namespace tlmp::hybrid::detail {
 
 namespace {
-
-std::string describe(const Point& x) {
-  std::ostringstream out;
-  out << '(' << x.x() << ", " << x.y() << ')';
-  return out.str();
-}
 
 std::string script_entry(std::size_t i) { return "adversary script[" + std::to_string(i) + "]"; }
 
@@ -100,6 +96,29 @@ std::vector<ScheduledTeleport> teleport_schedule(const abstraction::Triangulatio
   std::sort(schedule.begin(), schedule.end(),
             [](const ScheduledTeleport& a, const ScheduledTeleport& b) { return a.t < b.t; });
   return schedule;
+}
+
+Adversary::Adversary(const abstraction::Triangulation& t, TriangleId start,
+                     const AdversaryOptions& options, const std::function<double()>& default_horizon)
+    : t_(&t) {
+  if (!(options.horizon >= 0) || !std::isfinite(options.horizon)) {
+    throw std::invalid_argument("AdversaryOptions: horizon must be a finite number >= 0, got " +
+                                describe_time(options.horizon));
+  }
+  rng_.seed(options.seed);
+  space_.emplace(t, start);
+  double horizon = options.horizon;
+  if (horizon == 0 && options.script.empty() && options.teleports > 0) horizon = default_horizon();
+  schedule_ = teleport_schedule(t, *space_, options, horizon, rng_);
+}
+
+std::optional<Point> Adversary::random_target(const std::function<bool(TriangleId)>& harmless) {
+  for (std::size_t attempt = 0; attempt < kTargetAttempts; ++attempt) {
+    const Point y = space_->sample(rng_).first;
+    const auto location = t_->locate(y);
+    if (location.triangle && harmless(*location.triangle)) return y;
+  }
+  return std::nullopt;
 }
 
 }  // namespace tlmp::hybrid::detail

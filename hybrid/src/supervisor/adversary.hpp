@@ -3,9 +3,10 @@
 // where it may put the robot (the free space of x0's connected component, uniformly by area)
 // and when (K random instants, or a validated script). Which of the drawn targets it may use
 // (those that do not falsify φ) is decided by the supervisor, which knows the tracked Büchi
-// states (supervisor.cpp).
+// states (Execution::harmless_target).
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <random>
 #include <vector>
@@ -47,5 +48,38 @@ std::vector<ScheduledTeleport> teleport_schedule(const abstraction::Triangulatio
                                                  const FreeSpaceSampler& space,
                                                  const AdversaryOptions& adversary, double horizon,
                                                  std::mt19937_64& rng);
+
+/// The adversary during a run: its schedule, consumed in time order, and the random draws of
+/// its targets (one generator, seeded once, for the instants and the targets).
+class Adversary {
+ public:
+  /// No jumps (the open loop).
+  Adversary() = default;
+  /// Validates `options` (std::invalid_argument) and draws the schedule; `default_horizon` is
+  /// asked for the horizon of random instants when options.horizon is 0 and jumps are random.
+  Adversary(const abstraction::Triangulation& t, TriangleId start, const AdversaryOptions& options,
+            const std::function<double()>& default_horizon);
+  /// A jump is due at or before max_time.
+  bool pending(double max_time) const {
+    return next_ < schedule_.size() && schedule_[next_].t <= max_time;
+  }
+  /// The instant of the next jump (only when one is pending).
+  double next_time() const { return schedule_[next_].t; }
+  /// The next jump, consumed.
+  ScheduledTeleport take() { return schedule_[next_++]; }
+  /// A random point of the free space whose triangle `harmless` accepts, from at most
+  /// kTargetAttempts draws.
+  std::optional<Point> random_target(const std::function<bool(TriangleId)>& harmless);
+
+  /// Random targets drawn per teleport before the adversary gives up on it.
+  static constexpr std::size_t kTargetAttempts = 64;
+
+ private:
+  const abstraction::Triangulation* t_ = nullptr;
+  std::mt19937_64 rng_;
+  std::optional<FreeSpaceSampler> space_;
+  std::vector<ScheduledTeleport> schedule_;
+  std::size_t next_ = 0;
+};
 
 }  // namespace tlmp::hybrid::detail

@@ -1,0 +1,123 @@
+// The event loop of Algorithm 3 (and of the open loop, Algorithms 1–2) and the end of a run;
+// see execution.hpp.
+#include "execution.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <utility>
+
+namespace tlmp::hybrid::detail {
+
+namespace ab = tlmp::abstraction;
+namespace au = tlmp::automata;
+namespace pl = tlmp::planning;
+using Clock = std::chrono::steady_clock;
+
+Execution::Execution(const ab::Triangulation& t, const au::Buchi& b, const pl::Planner& planner,
+                     const Point& x0, const ExecutionOptions& options, bool supervised)
+    : tri_(t),
+      planner_(planner),
+      options_(options),
+      supervised_(supervised),
+      event_driven_(!supervised || options.mode == SupervisionMode::EventDriven),
+      observations_(t, b),
+      simulator_(t, options.simulator),
+      controllers_(t, options.controllers),
+      x_(x0) {
+  const auto location = t.locate(x0);
+  if (!location.triangle) {
+    throw std::invalid_argument("the start point " + describe(x0) + " is not in the free space");
+  }
+  q_ = *location.triangle;
+  seen_ = q_;
+  tracker_.emplace(b, observations_.valuation(q_));
+}
+
+void Execution::set_adversary(const AdversaryOptions& adversary) {
+  adversary_ = Adversary(tri_, q_, adversary, [&] {
+    return planner_.plan().satisfiable ? planned_duration(controllers_, planner_.plan(), options_.laps)
+                                       : 0.0;
+  });
+}
+
+ExecutionResult Execution::run() {
+  const auto start = Clock::now();
+  record_.emplace(x_, q_);
+  const pl::Plan& plan = planner_.plan();
+  if (!plan.satisfiable) {
+    stop(plan.diagnosis ? "no plan: " + plan.diagnosis->message : std::string("no plan"));
+  } else {
+    if (first_triangle(plan) != q_) {
+      throw std::invalid_argument("the start point " + describe(x_) + " is in triangle " +
+                                  std::to_string(q_.value()) +
+                                  ", but the planner's plan starts in triangle " +
+                                  std::to_string(first_triangle(plan)->value()) +
+                                  " (plan from the same start point)");
+    }
+    cursor_.emplace(plan);
+    note_cycle_entry();
+    start_step();
+    loop();
+  }
+  ExecutionResult result =
+      record_->finish(observations_, cursor_ ? &*cursor_ : nullptr, *tracker_, simulator_.stats());
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+void Execution::loop() {
+  ExecutionResult& result = record_->result();
+  for (std::size_t iteration = 0; !done_; ++iteration) {
+    if (iteration >= kMaxIterations) {
+      stop("iteration limit reached (" + std::to_string(kMaxIterations) + " events)");
+      return;
+    }
+    if (goal_reached() && !teleport_pending()) {
+      result.accepted = true;
+      stop(cursor_->plan().halts ? "halted in the goal triangle"
+                                 : std::to_string(result.laps_completed) + " laps completed");
+      return;
+    }
+    if (reached(t_, options_.max_time)) {
+      stop("max_time reached (" + describe_time(options_.max_time) + " s)");
+      return;
+    }
+    const double t_teleport = teleport_pending() ? adversary_.next_time() : kInfinity;
+    const double t_sample = event_driven_ ? kInfinity : samples_.next_sample_time(options_.sample_dt);
+    if (resting_) {
+      // Halted at the goal, or stopped: nothing moves until the next event.
+      const double t_next = std::min({t_teleport, t_sample, options_.max_time});
+      if (!std::isfinite(t_next)) {
+        stop("the robot stopped and nothing can move it");
+        return;
+      }
+      rest_until(t_next);
+      handle_instant();
+      continue;
+    }
+    // The time bound is the event-driven supervisor's progress check; the sampled one only
+    // looks at sample instants.
+    const double t_bound = event_driven_ ? active_.bound_end : kInfinity;
+    const double t_end = std::min({t_teleport, t_sample, active_.switch_at.value_or(kInfinity),
+                                   t_bound, options_.max_time});
+    if (reached(t_, t_end)) {
+      handle_instant();
+      continue;
+    }
+    simulate_until(t_end);
+  }
+}
+
+bool Execution::goal_reached() const {
+  if (!cursor_) return false;
+  if (cursor_->plan().halts) return halted_ && cursor_->at_goal() && q_ == cursor_->step().triangle;
+  return at_lap_boundary_ && record_->result().laps_completed >= options_.laps;
+}
+
+void Execution::stop(std::string reason) {
+  done_ = true;
+  record_->result().stop_reason = std::move(reason);
+}
+
+}  // namespace tlmp::hybrid::detail
