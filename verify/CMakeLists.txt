@@ -4,7 +4,7 @@
 # intersection of the trajectory with the region boundaries), SUNDIALS only through tlmp::hybrid.
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-file(GLOB tlmp_verify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE tlmp_verify_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT tlmp_verify_sources OR NOT TARGET tlmp::hybrid)
   return()  # the module is being written
 endif()
