@@ -26,6 +26,7 @@
 #include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/automata/translate.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/hybrid/trajectory_file.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/semantics.hpp"
 #include "tlmp/planning/plan.hpp"

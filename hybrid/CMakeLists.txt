@@ -1,7 +1,9 @@
 # tlmp::hybrid — certified triangle controllers, the SUNDIALS CVODE simulator with exact edge
 # crossings, the open-loop controller (Algorithms 1–2) and the closed-loop supervisor
-# (Algorithm 3) under an adversary. SUNDIALS only inside .cpp files.
+# (Algorithm 3) under an adversary, and the trajectory file TRAJ.json. SUNDIALS and nlohmann-json
+# only inside .cpp files.
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(nlohmann_json 3.11 REQUIRED)  # through tlmp::json_dom: reading TRAJ.json
 file(GLOB_RECURSE tlmp_hybrid_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT tlmp_hybrid_sources)
   return()  # the module is being written
@@ -11,7 +13,7 @@ add_library(tlmp::hybrid ALIAS tlmp_hybrid)
 target_include_directories(tlmp_hybrid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tlmp_hybrid PUBLIC tlmp::abstraction tlmp::automata tlmp::core
                       PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-                              SUNDIALS::sunlinsoldense tlmp::options)
+                              SUNDIALS::sunlinsoldense tlmp::json_dom tlmp::options)
 if(TARGET tlmp::planning)
   target_link_libraries(tlmp_hybrid PUBLIC tlmp::planning)
 endif()

@@ -13,6 +13,6 @@ add_library(tlmp::verify ALIAS tlmp_verify)
 target_include_directories(tlmp_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tlmp_verify PUBLIC tlmp::hybrid tlmp::planning tlmp::abstraction
                       tlmp::automata tlmp::logic tlmp::core
-                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::json_dom tlmp::options)
+                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json tlmp::options)
 target_compile_features(tlmp_verify PUBLIC cxx_std_20)
 target_compile_definitions(tlmp_verify PRIVATE CGAL_DEBUG)  # as tlmp::abstraction (see there)

@@ -10,13 +10,13 @@
 /// set of states B can be in after reading them — line 12's rule keeps one state of that set),
 /// declares a violation when no tracked state can still accept from the current triangle
 /// (Remark 1, through the policy), and otherwise replans from (T(x), s) with the policy
-/// (never redoing what is already satisfied).
+/// (never redoing what is already satisfied). The trajectory file TRAJ.json of a run:
+/// trajectory_file.hpp.
 
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "tlmp/abstraction/svg.hpp"
@@ -162,14 +162,6 @@ ExecutionResult run_closed_loop(const abstraction::Triangulation& t, const autom
                                 const planning::Planner& planner, const Point& x0,
                                 const ExecutionOptions& options = {},
                                 const AdversaryOptions& adversary = {});
-
-/// The trajectory file TRAJ.json of `tlmp simulate --out` (docs/hybrid.md): one JSON object
-/// with samples [[t, x, y], …], transitions [{t, from, to, teleport}], teleports
-/// [{t, from: [x, y], to: [x, y]}], replans [{t, triangle, buchi, reason}], the plan
-/// {halts, prefix, cycle} (steps {triangle, buchi, point}), the summary counts, `world` and
-/// `formula` as given. Numbers are written so that they read back to the same doubles.
-std::string trajectory_json(const ExecutionResult& result, const planning::Plan& plan,
-                            std::string_view world, std::string_view formula);
 
 /// The trajectory as SVG overlays for abstraction::draw_svg, like the paper's Fig. 1: the
 /// continuous path (one polyline between teleports), each teleport as a dashed jump, and a

@@ -7,17 +7,18 @@
 /// After the last point the robot stays there forever (the final state held).
 ///
 /// Read from TRAJ.json of `tlmp simulate --out` or from a hand-written file with just
-/// `{"samples": [[t, x, y], …]}` (docs/verify.md).
+/// `{"samples": [[t, x, y], …]}` (docs/verify.md); the file format itself, writer and reader,
+/// is hybrid/trajectory_file.hpp.
 
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/hybrid/trajectory_file.hpp"
 
 namespace tlmp::verify {
 
@@ -38,17 +39,17 @@ struct TimedPath {
 
 /// Bad trajectory file: `SOURCE: FIELD: what is wrong` (e.g.
 /// `run.json: samples[3]: time 1.5 is before the previous sample's 2`), or SOURCE:LINE:COLUMN
-/// for JSON syntax errors. The CLI prints it after `tlmp: error: ` with exit status 2.
-class TrajectoryError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// for JSON syntax errors — hybrid::TrajectoryFileError, the reader's error. The CLI prints it
+/// after `tlmp: error: ` with exit status 2.
+using TrajectoryError = hybrid::TrajectoryFileError;
 
-/// Parses a trajectory given as JSON text: an object with `samples`, an array of [t, x, y]
-/// triples of finite numbers, non-empty, times non-decreasing, and optionally `cycle_from`, a
-/// number in [first time, last time) (other members are ignored).
+/// Parses a trajectory given as JSON text: hybrid::read_trajectory_json as a TimedPath (an
+/// object with `samples`, an array of [t, x, y] triples of finite numbers, non-empty, times
+/// non-decreasing, and optionally `cycle_from`, a number in [first time, last time); other
+/// members are ignored).
 TimedPath parse_trajectory(std::string_view json_text, std::string_view source);
-/// Reads a trajectory file; a missing or unreadable file is a TrajectoryError naming it.
+/// Reads a trajectory file (hybrid::load_trajectory_file); a missing or unreadable file is a
+/// TrajectoryError naming it.
 TimedPath load_trajectory(const std::filesystem::path& file);
 
 /// The path of a simulated trajectory (its samples: every output step, every crossing, both
