@@ -46,6 +46,7 @@ if(TARGET tlmp::hybrid)
 endif()
 if(TARGET tlmp::verify)
   tlmp_add_module_tests(verify)
+  tlmp_add_module_tests(campaign)  # experiments/campaign's CSV, shards and summary (tlmp::campaign)
 endif()
 tlmp_add_module_tests(plot)
 

@@ -1,6 +1,7 @@
 // campaign: runs verify::run_case over a range of seeds — random world, random satisfiable
 // formula, random adversary; plan, closed loop, and the independent checks — with a progress
-// bar on standard error, one CSV row per case, and the summary table (docs/verify.md).
+// bar on standard error, one CSV row per case (csv.hpp), and the summary table (summary.hpp)
+// (docs/verify.md).
 //
 //   campaign --cases 1000 [--seed0 1] [--shard K/N] [--csv FILE] [--sample-dt DT]
 //            [--sampled-every K] [--max-teleports K] [--no-numerical] [--quiet]
@@ -24,11 +25,15 @@
 #include <string_view>
 #include <vector>
 
+#include "csv.hpp"
+#include "shards.hpp"
+#include "summary.hpp"
 #include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/verify/campaign.hpp"
 
 namespace {
 
+namespace ca = tlmp::campaign;
 namespace ve = tlmp::verify;
 
 constexpr std::string_view kUsage = R"(usage: campaign [options]
@@ -162,8 +167,8 @@ void progress(std::size_t done, std::size_t total, std::size_t failed, std::uint
 }
 
 int report(const std::vector<ve::CaseResult>& results, const std::string& title) {
-  const ve::CampaignSummary s = ve::summarize(results);
-  std::cout << title << "\n\n" << ve::summary_table(s);
+  const ca::CampaignSummary s = ca::summarize(results);
+  std::cout << title << "\n\n" << ca::summary_table(s);
   if (!s.failed_seeds.empty()) {
     std::cout << "\nfailed seeds:";
     for (std::uint64_t seed : s.failed_seeds) std::cout << ' ' << seed;
@@ -179,7 +184,7 @@ int merge(const Options& o) {
   std::vector<ve::CaseResult> all;
   for (const std::string& file : o.merge) {
     try {
-      std::vector<ve::CaseResult> part = ve::parse_csv(read_file(file), file);
+      std::vector<ve::CaseResult> part = ca::parse_csv(read_file(file), file);
       all.insert(all.end(), part.begin(), part.end());
     } catch (const std::invalid_argument& e) {
       std::cerr << "campaign: error: " << e.what() << "\n";
@@ -200,7 +205,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  const auto [first, last] = ve::shard_range(o.seed0, o.cases, o.shard, o.shards);
+  const auto [first, last] = ca::shard_range(o.seed0, o.cases, o.shard, o.shards);
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
@@ -208,7 +213,7 @@ int main(int argc, char** argv) {
       std::cerr << "campaign: error: cannot write '" << o.csv << "'\n";
       return 2;
     }
-    csv << ve::csv_header();
+    csv << ca::csv_header();
   }
   // A bar redrawn in place on a terminal; in a log file (a Slurm job) a line every 5 %.
   const bool bar = !o.quiet && ::isatty(STDERR_FILENO);
@@ -219,7 +224,7 @@ int main(int argc, char** argv) {
   for (std::uint64_t seed = first; seed < last; ++seed) {
     results.push_back(ve::run_case(seed, o.campaign));
     failed += !results.back().passed();
-    if (csv.is_open()) csv << ve::csv_row(results.back()) << std::flush;
+    if (csv.is_open()) csv << ca::csv_row(results.back()) << std::flush;
     if (bar) progress(results.size(), last - first, failed, seed);
     if (log_lines && (results.size() % log_every == 0 || seed + 1 == last)) {
       std::cerr << results.size() << "/" << (last - first) << " cases, " << failed

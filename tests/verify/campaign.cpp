@@ -1,17 +1,15 @@
-// Campaigns (issue 7, item 4): shards, CSV, random worlds, and a small campaign whose every case
-// must pass its properties — the independent checkers agreeing on random worlds, formulas and
-// adversaries.
+// Campaigns: safety conjuncts, random worlds, and a small campaign whose every case must pass
+// its properties — the independent checkers agreeing on random worlds, formulas and
+// adversaries. (The experiment's CSV, shards and summary are tested in tests/campaign.)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cstdint>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "support/property.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
 #include "tlmp/abstraction/workspace.hpp"
 #include "tlmp/logic/parse.hpp"
@@ -40,117 +38,6 @@ bool boxes_meet(const ab::Polygon& a, const ab::Polygon& b) {
 }
 
 }  // namespace
-
-TEST_CASE("shards are disjoint and cover the seed range") {
-  tlmp::test::check_property("shard ranges partition [seed0, seed0 + count)", 200, [] {
-    const auto seed0 = *rc::gen::inRange<std::uint64_t>(0, 1'000'000);
-    const auto count = *rc::gen::inRange<std::uint64_t>(0, 5'000);
-    const auto n = *rc::gen::inRange<std::size_t>(1, 64);
-    std::uint64_t next = seed0;
-    std::uint64_t smallest = UINT64_MAX, largest = 0;
-    for (std::size_t k = 1; k <= n; ++k) {
-      const auto [first, last] = ve::shard_range(seed0, count, k, n);
-      RC_ASSERT(first == next);  // contiguous, in order, no overlap
-      RC_ASSERT(first <= last);
-      smallest = std::min(smallest, last - first);
-      largest = std::max(largest, last - first);
-      next = last;
-    }
-    RC_ASSERT(next == seed0 + count);
-    RC_ASSERT(largest - smallest <= 1);
-  });
-  CHECK_THROWS_WITH(ve::shard_range(1, 10, 0, 3), Catch::Contains("1 <= K <= N"));
-  CHECK_THROWS_WITH(ve::shard_range(1, 10, 4, 3), Catch::Contains("1 <= K <= N"));
-  // Huge ranges do not overflow.
-  const auto [first, last] = ve::shard_range(0, UINT64_MAX, 2, 2);
-  CHECK(first == UINT64_MAX / 2);
-  CHECK(last == UINT64_MAX);
-}
-
-TEST_CASE("CSV rows read back to the same results") {
-  tlmp::test::check_property("parse_csv(csv_row(r)) == r", 100, [] {
-    ve::CaseResult r;
-    r.seed = *rc::gen::arbitrary<std::uint64_t>();
-    r.mode = *rc::gen::element(ve::CaseMode::EventDriven, ve::CaseMode::Sampled);
-    r.formula = *rc::gen::element<std::string>("F r1 & G !r2", "\"quoted\" U r3", "a, b", "");
-    r.triangles = *rc::gen::inRange<std::size_t>(0, 100000);
-    r.teleports = *rc::gen::inRange<std::size_t>(0, 10);
-    r.accepted = *rc::gen::arbitrary<bool>();
-    r.continuous_closed = *rc::gen::arbitrary<bool>();
-    r.unseen_safety_violation = *rc::gen::arbitrary<bool>();
-    r.robustness = *rc::gen::element(-0.125, 0.0, 1.0 / 3.0, 1e-300);
-    r.seconds = *rc::gen::element(0.0, 0.1, 12.5);
-    r.failure = *rc::gen::element<std::string>("", "a, \"b\"; c");
-    r.untriangulable = *rc::gen::arbitrary<bool>();
-    r.failure_note = *rc::gen::element<std::string>("", "mesh refinement failed (CGAL: n == zone.fh)");
-    const std::vector<ve::CaseResult> back = ve::parse_csv(ve::csv_header() + ve::csv_row(r), "x.csv");
-    RC_ASSERT(back.size() == 1u);
-    const ve::CaseResult& b = back[0];
-    RC_ASSERT(b.seed == r.seed);
-    RC_ASSERT(b.mode == r.mode);
-    RC_ASSERT(b.formula == r.formula);
-    RC_ASSERT(b.triangles == r.triangles);
-    RC_ASSERT(b.teleports == r.teleports);
-    RC_ASSERT(b.accepted == r.accepted);
-    RC_ASSERT(b.continuous_closed == r.continuous_closed);
-    RC_ASSERT(b.unseen_safety_violation == r.unseen_safety_violation);
-    RC_ASSERT(b.robustness == r.robustness);
-    RC_ASSERT(b.seconds == r.seconds);
-    RC_ASSERT(b.failure == r.failure);
-    RC_ASSERT(b.untriangulable == r.untriangulable);
-    RC_ASSERT(b.failure_note == r.failure_note);
-  });
-}
-
-TEST_CASE("malformed CSV rows are rejected with their line") {
-  const std::string good = ve::csv_row(ve::CaseResult{});
-  CHECK_THROWS_WITH(ve::parse_csv(ve::csv_header() + "1,event,x\n", "a.csv"),
-                    Catch::Contains("a.csv:2:") && Catch::Contains("fields"));
-  // The `skipped` flag (9th field) set to 7. The default row's formula is "" (no comma).
-  std::vector<std::string> fields;
-  std::stringstream row(good.substr(0, good.size() - 1));
-  for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-  REQUIRE(fields.size() == 26);
-  fields[8] = "7";
-  std::string bad_flag;
-  for (const std::string& field : fields) bad_flag += (bad_flag.empty() ? "" : ",") + field;
-  CHECK_THROWS_WITH(ve::parse_csv(bad_flag, "b.csv"), Catch::Contains("b.csv:1:"));
-  CHECK_THROWS_WITH(ve::parse_csv("\"open,quote\n", "c.csv"), Catch::Contains("c.csv:1:"));
-}
-
-TEST_CASE("summaries count what the rows say") {
-  ve::CaseResult a;
-  a.seed = 1, a.accepted = true, a.certified = true, a.discrete = true, a.formula = "G !r1 & F r2";
-  a.continuous_entered = a.continuous_closed = a.discrete_continuous_agree = true;
-  a.robustness = 0.25;
-  ve::CaseResult b = a;
-  b.seed = 2, b.mode = ve::CaseMode::Sampled, b.missed_transitions = 3, b.unseen_safety_violation = true;
-  b.continuous_closed = false;
-  ve::CaseResult c;
-  c.seed = 3, c.skipped = true;
-  ve::CaseResult d = a;
-  d.seed = 4, d.failure = "x", d.robustness = -1;
-  ve::CaseResult e;
-  e.seed = 5, e.untriangulable = true, e.failure_note = "mesh refinement failed";
-  const ve::CampaignSummary s = ve::summarize({a, b, c, d, e});
-  CHECK(s.cases == 5);
-  CHECK(s.untriangulable == 1);
-  CHECK(s.untriangulable_seeds == std::vector<std::uint64_t>{5});
-  CHECK(s.skipped == 1);
-  CHECK(s.failed == 1);
-  CHECK(s.failed_seeds == std::vector<std::uint64_t>{4});
-  CHECK(s.event_driven == 2);
-  CHECK(s.sampled == 1);
-  CHECK(s.closed_entered_differ == 1);
-  CHECK(s.sampled_missed == 1);
-  CHECK(s.unseen_safety_violations == 1);
-  CHECK(s.sampled_with_safety == 1);
-  CHECK(s.min_robustness == -1);
-  const std::string table = ve::summary_table(s);
-  CHECK_THAT(table, Catch::Contains("| **failed properties** | **1** |"));
-  CHECK_THAT(table, Catch::Contains("| ran: event-driven / sampled | 2 / 1 |"));
-  CHECK_THAT(table, Catch::Contains("(TriangulationError) | 1 (seeds 5) |"));
-}
 
 TEST_CASE("safety conjuncts are the top-level syntactic safety conjuncts") {
   const auto names = [](const std::string& text) {
@@ -214,12 +101,13 @@ TEST_CASE("a small campaign passes every property") {
     CHECK(r.passed());
     if (seed == 1) CHECK(ve::run_case(seed, options).formula == r.formula);  // reproducible
   }
-  const ve::CampaignSummary s = ve::summarize(results);
-  CHECK(s.cases == 12);
-  CHECK(s.skipped < 6);
-  const auto sampled_skipped = std::count_if(results.begin(), results.end(), [](const ve::CaseResult& r) {
-    return r.skipped && r.mode == ve::CaseMode::Sampled;
-  });
-  CHECK(s.sampled == 3 - static_cast<std::size_t>(sampled_skipped));
-  CHECK(s.controllers > 0);
+  const auto count = [&](auto predicate) {
+    return static_cast<std::size_t>(std::count_if(results.begin(), results.end(), predicate));
+  };
+  CHECK(count([](const ve::CaseResult& r) { return r.skipped; }) < 6);
+  // Seeds 4, 8, 12 are sampled; each one ran or was skipped (none untriangulable).
+  CHECK(count([](const ve::CaseResult& r) { return r.mode == ve::CaseMode::Sampled && !r.untriangulable; }) == 3);
+  std::size_t controllers = 0;
+  for (const ve::CaseResult& r : results) controllers += r.controllers;
+  CHECK(controllers > 0);
 }

@@ -4,8 +4,9 @@
 /// random satisfiable formulas over their regions, random adversaries; each case is planned,
 /// executed in closed loop and checked by the independent checkers of this module — the
 /// controller certificate, the continuous semantics, and the agreement of the discrete and the
-/// continuous verdicts. A case is a pure function of its seed, so a campaign is split into
-/// disjoint seed ranges (shards) and merged afterwards.
+/// continuous verdicts. A case is a pure function of its seed, so a campaign can be split into
+/// disjoint seed ranges and merged afterwards (the experiment's CSV, shards and summary table
+/// are experiments/campaign's).
 
 #include <cstddef>
 #include <cstdint>
@@ -99,37 +100,5 @@ abstraction::Workspace case_world(std::uint64_t seed, const CampaignOptions& opt
 
 /// The safety conjuncts of φ (top-level conjuncts that are syntactic safety formulas).
 std::vector<logic::Formula> safety_conjuncts(logic::Formula phi);
-
-/// CSV: one header line and one line per case (formulas quoted).
-std::string csv_header();
-std::string csv_row(const CaseResult& r);
-/// Reads rows written by csv_row back (for --merge); throws std::invalid_argument naming the
-/// line of a malformed row.
-std::vector<CaseResult> parse_csv(const std::string& text, const std::string& source);
-
-struct CampaignSummary {
-  std::size_t cases = 0, skipped = 0, failed = 0, untriangulable = 0;
-  std::vector<std::uint64_t> untriangulable_seeds;
-  std::size_t event_driven = 0, sampled = 0;
-  std::size_t accepted = 0, supervisor_violated = 0;
-  std::size_t certified = 0, controllers = 0;
-  std::size_t discrete_satisfied = 0, continuous_entered = 0, continuous_closed = 0;
-  std::size_t agree = 0;
-  std::size_t closed_entered_differ = 0;  ///< the closed-set reading changed the verdict
-  std::size_t sampled_missed = 0;         ///< sampled cases with missed transitions
-  std::size_t unseen_safety_violations = 0;
-  std::size_t sampled_with_safety = 0;    ///< sampled cases whose φ has a safety conjunct
-  double min_robustness = 0, mean_seconds = 0;
-  std::vector<std::uint64_t> failed_seeds;
-};
-
-CampaignSummary summarize(const std::vector<CaseResult>& results);
-/// The summary as a Markdown table (the closing-note table).
-std::string summary_table(const CampaignSummary& s);
-
-/// The seeds [first, last) of shard k (1-based) of n over [seed0, seed0 + count): disjoint, and
-/// together the whole range. Throws std::invalid_argument unless 1 ≤ k ≤ n.
-std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t seed0, std::uint64_t count,
-                                                    std::size_t k, std::size_t n);
 
 }  // namespace tlmp::verify

@@ -1,0 +1,37 @@
+#pragma once
+// The campaign's summary: the counts over its cases and the Markdown table the experiment
+// prints (docs/verify.md, "Campaigns").
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tlmp/verify/campaign.hpp"
+
+namespace tlmp::campaign {
+
+/// Counts over the cases of a campaign (skipped and untriangulable cases apart from those that
+/// ran).
+struct CampaignSummary {
+  std::size_t cases = 0, skipped = 0, failed = 0, untriangulable = 0;
+  std::vector<std::uint64_t> untriangulable_seeds;
+  std::size_t event_driven = 0, sampled = 0;
+  std::size_t accepted = 0, supervisor_violated = 0;
+  std::size_t certified = 0, controllers = 0;
+  std::size_t discrete_satisfied = 0, continuous_entered = 0, continuous_closed = 0;
+  std::size_t agree = 0;
+  std::size_t closed_entered_differ = 0;  ///< the closed-set reading changed the verdict
+  std::size_t sampled_missed = 0;         ///< sampled cases with missed transitions
+  std::size_t unseen_safety_violations = 0;
+  std::size_t sampled_with_safety = 0;    ///< sampled cases whose φ has a safety conjunct
+  double min_robustness = 0, mean_seconds = 0;
+  std::vector<std::uint64_t> failed_seeds;
+};
+
+/// The summary of the cases' results, in any order.
+CampaignSummary summarize(const std::vector<verify::CaseResult>& results);
+/// The summary as a Markdown table (the closing-note table).
+std::string summary_table(const CampaignSummary& s);
+
+}  // namespace tlmp::campaign
