@@ -1,4 +1,4 @@
-// Triangle controllers (DESIGN.md "Triangle controllers"): the exit controller's vertex
+// Triangle controllers (docs/hybrid.md "Controllers"): the exit controller's vertex
 // velocities as the exact solution of a 2-D program per vertex, and the terminal controller.
 #include "tlmp/hybrid/controller.hpp"
 

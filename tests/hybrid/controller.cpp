@@ -1,4 +1,4 @@
-// Triangle controllers (DESIGN.md "Triangle controllers"), each property against an oracle of
+// Triangle controllers (docs/hybrid.md "Controllers"), each property against an oracle of
 // the test's own: outward normals, barycentric coordinates and angles computed here; the
 // vertex programs' optima by dense sampling of their feasible sets and by a closed form derived
 // from the angles (docs/hybrid.md); trajectories by the exact flow exp(A t) of the affine
@@ -79,7 +79,7 @@ struct Cut {
   double bound = 0;
 };
 
-/// The program of vertex i for exit edge e, from DESIGN.md's conditions: invariance with margin
+/// The program of vertex i for exit edge e, from the conditions of docs/hybrid.md: invariance with margin
 /// on every non-exit edge through v_i.
 std::vector<Cut> vertex_cuts(const Vertices& v, int e, int i, double margin, double u_max) {
   std::vector<Cut> cuts;
@@ -283,7 +283,7 @@ ExitOracle follow_to_exit(const Vertices& v, const tlmp::hybrid::AffineField& fi
 
 // ---- the certificate, checked from scratch ----
 
-/// The conditions of DESIGN.md at the vertices, with the reported margins, against the test's
+/// The conditions of docs/hybrid.md at the vertices, with the reported margins, against the test's
 /// own geometry; and the field against the vertex velocities.
 void check_exit_certificate(const Vertices& v, int e, const ControllerOptions& o,
                             const ExitController& c) {

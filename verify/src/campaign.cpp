@@ -1,4 +1,4 @@
-// Verification campaigns (issue 7, item 4): one case = a random world, a random satisfiable
+// Verification campaigns: one case = a random world, a random satisfiable
 // formula over its regions and a random adversary, planned, executed in closed loop and checked
 // by the module's independent checkers. Random numbers are drawn from std::mt19937_64 by hand
 // (not through the implementation-defined standard distributions), so a seed gives the same
@@ -6,14 +6,10 @@
 #include "tlmp/verify/campaign.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <iomanip>
-#include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Triangle controllers (DESIGN.md "Triangle controllers"; Belta, Isler & Pappas 2005; Habets &
+/// Triangle controllers (docs/hybrid.md "Controllers"; Belta, Isler & Pappas 2005; Habets &
 /// van Schuppen 2004), the continuous realisation of one discrete step of a plan (paper Sec. III
 /// and [10] Sec. IV-C): an affine field u(x) = F x + g on a triangle, defined by one velocity
 /// per vertex and barycentric interpolation, that drives every point of the triangle out

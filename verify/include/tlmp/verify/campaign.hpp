@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Property-based verification campaigns (issue 7): random worlds (random holes and regions),
+/// Property-based verification campaigns: random worlds (random holes and regions),
 /// random satisfiable formulas over their regions, random adversaries; each case is planned,
 /// executed in closed loop and checked by the independent checkers of this module — the
 /// controller certificate, the continuous semantics, and the agreement of the discrete and the
