@@ -15,6 +15,5 @@ target_include_directories(tlmp_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_link_libraries(tlmp_verify PUBLIC tlmp::hybrid tlmp::planning tlmp::abstraction
                       tlmp::automata tlmp::logic tlmp::core
                       PRIVATE $<BUILD_INTERFACE:tlmp::cgal_kernel> CGAL::CGAL
-                              $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-                              $<BUILD_INTERFACE:tlmp::json_dom> $<BUILD_INTERFACE:tlmp::options>)
+                              $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tlmp::options>)
 target_compile_features(tlmp_verify PUBLIC cxx_std_20)

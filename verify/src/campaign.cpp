@@ -6,14 +6,10 @@
 #include "tlmp/verify/campaign.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
-#include <iomanip>
-#include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -410,55 +406,6 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
   check_properties(r);
 }
 
-// ---- CSV ----
-
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-/// Splits one CSV line (RFC 4180 quoting, no embedded newlines).
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool in_quotes = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (in_quotes) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        in_quotes = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      in_quotes = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  if (in_quotes) throw std::invalid_argument("unterminated quoted field");
-  return fields;
-}
-
-constexpr std::array<const char*, 23> kColumns = {
-    "seed",       "mode",         "formula",     "triangles",  "regions",
-    "holes",      "teleports",    "formula_draws", "skipped",  "accepted",
-    "supervisor_violated", "certified", "controllers", "discrete", "continuous_closed",
-    "continuous_entered", "agree", "robustness", "crossings",   "replans",
-    "missed_transitions", "unseen_safety_violation", "seconds"};
-// Then the columns untriangulable and failure_note, and the failure message (last).
-
-std::string number(double x) {
-  std::ostringstream out;
-  out << std::setprecision(17) << x;
-  return out.str();
-}
-
 }  // namespace
 
 ab::Workspace random_world(std::mt19937_64& rng, const RandomWorldOptions& options) {
@@ -504,168 +451,6 @@ CaseResult run_case(std::uint64_t seed, const CampaignOptions& options) {
 ab::Workspace case_world(std::uint64_t seed, const CampaignOptions& options) {
   std::mt19937_64 rng(seed);
   return draw_case_world(rng, options);
-}
-
-std::string csv_header() {
-  std::string h;
-  for (const char* c : kColumns) h += std::string(c) + ",";
-  return h + "untriangulable,failure_note,failure\n";
-}
-
-std::string csv_row(const CaseResult& r) {
-  const auto b = [](bool v) { return std::string(v ? "1" : "0"); };
-  std::ostringstream out;
-  out << r.seed << ',' << (r.mode == CaseMode::Sampled ? "sampled" : "event") << ','
-      << quoted(r.formula) << ',' << r.triangles << ',' << r.regions << ',' << r.holes << ','
-      << r.teleports << ',' << r.formula_draws << ',' << b(r.skipped) << ',' << b(r.accepted)
-      << ',' << b(r.supervisor_violated) << ',' << b(r.certified) << ',' << r.controllers << ','
-      << b(r.discrete) << ',' << b(r.continuous_closed) << ',' << b(r.continuous_entered) << ','
-      << b(r.discrete_continuous_agree) << ',' << number(r.robustness) << ',' << r.crossings
-      << ',' << r.replans << ',' << r.missed_transitions << ',' << b(r.unseen_safety_violation)
-      << ',' << number(r.seconds) << ',' << b(r.untriangulable) << ',' << quoted(r.failure_note)
-      << ',' << quoted(r.failure) << '\n';
-  return out.str();
-}
-
-std::vector<CaseResult> parse_csv(const std::string& text, const std::string& source) {
-  std::vector<CaseResult> results;
-  std::istringstream in(text);
-  std::string line;
-  for (std::size_t line_number = 1; std::getline(in, line); ++line_number) {
-    if (line.empty() || line.rfind("seed,", 0) == 0) continue;  // blank or a header
-    const std::string where = source + ":" + std::to_string(line_number) + ": ";
-    try {
-      const std::vector<std::string> f = split_csv(line);
-      if (f.size() != kColumns.size() + 3) {
-        throw std::invalid_argument("expected " + std::to_string(kColumns.size() + 3) +
-                                    " fields, got " + std::to_string(f.size()));
-      }
-      const auto u = [&](std::size_t i) { return static_cast<std::size_t>(std::stoull(f[i])); };
-      const auto flag = [&](std::size_t i) {
-        if (f[i] != "0" && f[i] != "1") {
-          throw std::invalid_argument("field " + std::to_string(i + 1) + " is not 0 or 1");
-        }
-        return f[i] == "1";
-      };
-      CaseResult r;
-      r.seed = std::stoull(f[0]);
-      if (f[1] != "event" && f[1] != "sampled") throw std::invalid_argument("mode is not event or sampled");
-      r.mode = f[1] == "sampled" ? CaseMode::Sampled : CaseMode::EventDriven;
-      r.formula = f[2];
-      r.triangles = u(3), r.regions = u(4), r.holes = u(5), r.teleports = u(6);
-      r.formula_draws = u(7);
-      r.skipped = flag(8), r.accepted = flag(9), r.supervisor_violated = flag(10);
-      r.certified = flag(11);
-      r.controllers = u(12);
-      r.discrete = flag(13), r.continuous_closed = flag(14), r.continuous_entered = flag(15);
-      r.discrete_continuous_agree = flag(16);
-      r.robustness = std::stod(f[17]);
-      r.crossings = u(18), r.replans = u(19), r.missed_transitions = u(20);
-      r.unseen_safety_violation = flag(21);
-      r.seconds = std::stod(f[22]);
-      r.untriangulable = flag(23);
-      r.failure_note = f[24];
-      r.failure = f[25];
-      results.push_back(std::move(r));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + e.what());
-    } catch (const std::out_of_range&) {
-      throw std::invalid_argument(where + "a number out of range");
-    }
-  }
-  return results;
-}
-
-CampaignSummary summarize(const std::vector<CaseResult>& results) {
-  CampaignSummary s;
-  s.min_robustness = std::numeric_limits<double>::infinity();
-  double seconds = 0;
-  for (const CaseResult& r : results) {
-    ++s.cases;
-    seconds += r.seconds;
-    if (!r.passed()) {
-      ++s.failed;
-      s.failed_seeds.push_back(r.seed);
-    }
-    if (r.untriangulable) {
-      ++s.untriangulable;
-      s.untriangulable_seeds.push_back(r.seed);
-      continue;
-    }
-    if (r.skipped) {
-      ++s.skipped;
-      continue;
-    }
-    const bool sampled = r.mode == CaseMode::Sampled;
-    ++(sampled ? s.sampled : s.event_driven);
-    s.accepted += r.accepted;
-    s.supervisor_violated += r.supervisor_violated;
-    s.certified += r.certified;
-    s.controllers += r.controllers;
-    s.discrete_satisfied += r.discrete;
-    s.continuous_entered += r.continuous_entered;
-    s.continuous_closed += r.continuous_closed;
-    s.agree += r.discrete_continuous_agree;
-    s.closed_entered_differ += r.continuous_closed != r.continuous_entered;
-    if (sampled) {
-      s.sampled_missed += r.missed_transitions > 0;
-      s.unseen_safety_violations += r.unseen_safety_violation;
-      s.sampled_with_safety += !safety_conjuncts(lo::parse_formula_or_throw(r.formula)).empty();
-    }
-    if (!sampled && r.accepted) s.min_robustness = std::min(s.min_robustness, r.robustness);
-  }
-  if (s.min_robustness == std::numeric_limits<double>::infinity()) s.min_robustness = 0;
-  s.mean_seconds = s.cases ? seconds / static_cast<double>(s.cases) : 0;
-  return s;
-}
-
-std::string summary_table(const CampaignSummary& s) {
-  const std::size_t ran = s.cases - s.skipped - s.untriangulable;
-  std::ostringstream out;
-  out << "| quantity | value |\n|---|---|\n";
-  out << "| cases (seeds) | " << s.cases << " |\n";
-  out << "| skipped (no satisfiable formula drawn) | " << s.skipped << " |\n";
-  out << "| worlds tlmp cannot triangulate (TriangulationError) | " << s.untriangulable;
-  if (!s.untriangulable_seeds.empty()) {
-    out << " (seeds";
-    for (std::size_t i = 0; i < s.untriangulable_seeds.size() && i < 10; ++i) out << ' ' << s.untriangulable_seeds[i];
-    out << (s.untriangulable_seeds.size() > 10 ? " …)" : ")");
-  }
-  out << " |\n";
-  out << "| ran: event-driven / sampled | " << s.event_driven << " / " << s.sampled << " |\n";
-  out << "| **failed properties** | **" << s.failed << "** |\n";
-  out << "| accepted by the supervisor | " << s.accepted << " / " << ran << " |\n";
-  out << "| Remark 1 violations declared | " << s.supervisor_violated << " |\n";
-  out << "| controllers certified (cases) | " << s.certified << " / " << ran << " ("
-      << s.controllers << " controllers) |\n";
-  out << "| discrete verdict = continuous (right-continuous) | " << s.agree << " / " << ran << " |\n";
-  out << "| satisfied: discrete / continuous right-continuous / continuous closed | "
-      << s.discrete_satisfied << " / " << s.continuous_entered << " / " << s.continuous_closed
-      << " |\n";
-  out << "| closed-set reading changes the verdict | " << s.closed_entered_differ << " |\n";
-  out << "| sampled runs with missed transitions | " << s.sampled_missed << " / " << s.sampled
-      << " |\n";
-  out << "| sampled: unseen safety violations / runs with a safety conjunct | "
-      << s.unseen_safety_violations << " / " << s.sampled_with_safety << " |\n";
-  out << "| least robustness of an accepted event-driven run | " << number(s.min_robustness)
-      << " |\n";
-  out << "| mean seconds per case | " << number(s.mean_seconds) << " |\n";
-  return out.str();
-}
-
-std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t seed0, std::uint64_t count,
-                                                    std::size_t k, std::size_t n) {
-  if (n == 0 || k == 0 || k > n) {
-    throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(n) +
-                                ": expected 1 <= K <= N");
-  }
-  if (n > (std::size_t{1} << 31)) throw std::invalid_argument("shard count N above 2^31");
-  // Shard k gets the seeds ⌊(k−1)·count/n⌋ … ⌊k·count/n⌋ − 1 (offset by seed0): disjoint, and
-  // their sizes differ by at most one. ⌊i·count/n⌋ = i·⌊count/n⌋ + ⌊i·(count mod n)/n⌋, whose
-  // products stay below 2^64 for N ≤ 2^31.
-  const std::uint64_t quotient = count / n, remainder = count % n;
-  const auto cut = [&](std::uint64_t i) { return i * quotient + i * remainder / n; };
-  return {seed0 + cut(k - 1), seed0 + cut(k)};
 }
 
 }  // namespace tlmp::verify
