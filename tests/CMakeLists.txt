@@ -42,6 +42,7 @@ tlmp_add_module_tests(planning)
 target_link_libraries(test_planning_bgl_oracle PRIVATE tlmp::automata_bgl)
 tlmp_add_module_tests(hybrid)
 tlmp_add_module_tests(verify)
+tlmp_add_module_tests(campaign)  # experiments/campaign's CSV, shards and summary (tlmp::campaign)
 tlmp_add_module_tests(plot)
 
 # The command-line contract, run against the real binary.
