@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "tlmp/automata/product_search.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
+#include "tlmp/hybrid/trajectory_file.hpp"
 #include "tlmp/logic/print.hpp"
 
 namespace tlmp::python {
