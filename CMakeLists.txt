@@ -19,8 +19,7 @@ option(TLMP_BUILD_BENCHMARKS "Build the Google Benchmark drivers in experiments/
 option(TLMP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(TLMP_BUILD_PYTHON "Build the Python package tlmp when pybind11 and Python are found" ON)
 
-# The Python package (python/, docs/python.md): an extension module is a shared object, so the
-# static libraries it links must be position independent; found before the modules are added.
+# The Python package (python/, docs/python.md), when pybind11 and Python's headers are found.
 # Not under the sanitizers: a sanitized module needs libasan preloaded into the interpreter.
 set(tlmp_python OFF)
 if(TLMP_BUILD_PYTHON AND NOT TLMP_BUILD_FUZZERS AND NOT TLMP_SANITIZE)
@@ -29,7 +28,6 @@ if(TLMP_BUILD_PYTHON AND NOT TLMP_BUILD_FUZZERS AND NOT TLMP_SANITIZE)
     find_package(pybind11 2.6 CONFIG)
   endif()
   if(Python3_FOUND AND pybind11_FOUND)
-    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
     set(tlmp_python ON)
   else()
     message(STATUS "tlmp: Python 3 development files or pybind11 not found: the Python package "

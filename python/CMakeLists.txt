@@ -4,6 +4,11 @@
 # tree as python/tlmp/{__init__.py, __init__.pyi, _tlmp*.so}, so that PYTHONPATH=<build>/python
 # imports it. One source file per module bound, so that they compile in parallel and rebuild
 # independently (pybind11 translation units are slow to compile).
+# An extension module is a shared object, so the static libraries it links are compiled as
+# position-independent code (only they: the executables and tests keep Debian's default PIE).
+set_target_properties(tlmp_logic tlmp_automata tlmp_abstraction tlmp_planning tlmp_hybrid
+                      tlmp_verify PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 pybind11_add_module(_tlmp MODULE NO_EXTRAS
   src/module.cpp src/logic.cpp src/automata.cpp src/abstraction.cpp src/planning.cpp
   src/hybrid.cpp src/verify.cpp)
