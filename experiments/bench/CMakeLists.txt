@@ -37,6 +37,7 @@ target_compile_definitions(bench_translate PRIVATE
 # Closed-loop crossings per second and replanning latency (policy vs fresh search).
 if(TARGET tlmp::hybrid)
   add_executable(bench_hybrid bench_hybrid.cpp)
+  target_include_directories(bench_hybrid PRIVATE ${PROJECT_SOURCE_DIR}/experiments)  # support/
   target_link_libraries(bench_hybrid PRIVATE tlmp::hybrid tlmp::planning tlmp::options)
   target_compile_definitions(bench_hybrid PRIVATE TLMP_WORLDS_DIR="${PROJECT_SOURCE_DIR}/experiments/worlds")
 endif()

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -26,6 +27,7 @@
 #include "tlmp/planning/task.hpp"
 
 #include "csv.hpp"
+#include "support/driver_options.hpp"
 
 namespace {
 
@@ -68,12 +70,10 @@ struct Options {
   std::optional<std::string> csv;
 };
 
+constexpr tlmp::experiments::Usage kDriver{"bench_hybrid", kUsage};
+
 std::size_t parse_count(const std::string& flag, const std::string& text) {
-  std::size_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || value == 0)
-    throw std::invalid_argument(flag + ": not a positive integer: " + text);
-  return value;
+  return tlmp::experiments::count_option(kDriver, flag, text, 1, 100'000'000);
 }
 
 Options parse_options(int argc, char** argv) {
@@ -83,7 +83,7 @@ Options parse_options(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      if (i + 1 >= argc) tlmp::experiments::usage_error(kDriver, arg + " needs a value");
       return argv[++i];
     };
     if (arg == "--world") o.world = value();
@@ -95,7 +95,7 @@ Options parse_options(int argc, char** argv) {
     else if (arg == "--help") {
       std::cout << kUsage;
       std::exit(0);
-    } else throw std::invalid_argument("unknown option " + arg + " (see --help)");
+    } else tlmp::experiments::usage_error(kDriver, "unknown option " + arg);
   }
   o.triangles = triangles.value_or(quick ? kQuickTriangles : o.triangles);
   o.replans = replans.value_or(quick ? kQuickReplans : o.replans);

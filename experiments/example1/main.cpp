@@ -36,6 +36,8 @@
 #include "tlmp/verify/continuous.hpp"
 #include "tlmp/verify/trajectory.hpp"
 
+#include "support/driver_options.hpp"
+
 namespace {
 
 namespace ab = tlmp::abstraction;
@@ -70,19 +72,9 @@ struct Options {
   double sample_dt = 1.0;
 };
 
-[[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "example1: error: " << message << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr tlmp::experiments::Usage kDriver{"example1", kUsage};
 
-double number(std::string_view option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    usage_error(std::string(option) + " '" + text + "': expected a number");
-  }
-  return v;
-}
+[[noreturn]] void usage_error(const std::string& message) { tlmp::experiments::usage_error(kDriver, message); }
 
 Options parse_options(int argc, char** argv) {
   Options o;
@@ -102,11 +94,9 @@ Options parse_options(int argc, char** argv) {
     } else if (arg == "--out-dir") {
       o.out_dir = value();
     } else if (arg == "--seeds") {
-      const double n = number(arg, value());
-      if (n < 0 || n != std::floor(n) || n > 100000) usage_error("--seeds: expected an integer in [0, 100000]");
-      o.seeds = static_cast<std::size_t>(n);
+      o.seeds = tlmp::experiments::count_option(kDriver, arg, value(), 0, 100000);
     } else if (arg == "--sample-dt") {
-      o.sample_dt = number(arg, value());
+      o.sample_dt = tlmp::experiments::number_option(kDriver, arg, value());
       if (!(o.sample_dt > 0)) usage_error("--sample-dt: the interval must be > 0");
     } else {
       usage_error("unknown argument '" + std::string(arg) + "'");

@@ -26,6 +26,7 @@ set(tlmp_ompl_includes ${OMPL_INCLUDE_DIRS})
 list(REMOVE_ITEM tlmp_ompl_includes ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES} /usr/include)
 
 add_executable(ompl_ltl ompl_ltl.cpp)
+target_include_directories(ompl_ltl PRIVATE ${PROJECT_SOURCE_DIR}/experiments)  # support/
 # OMPL's config exports variables, not targets; its headers are SYSTEM so that the project's
 # -Wall -Wextra -Wpedantic -Werror judge only our code.
 target_include_directories(ompl_ltl SYSTEM PRIVATE ${tlmp_ompl_includes})

@@ -66,6 +66,8 @@
 #include "tlmp/planning/plan.hpp"
 #include "tlmp/planning/task.hpp"
 
+#include "support/driver_options.hpp"
+
 namespace {
 
 namespace ab = tlmp::abstraction;
@@ -109,18 +111,12 @@ struct Options {
   unsigned max_steps = 20;
 };
 
-[[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "ompl_ltl: error: " << message << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr tlmp::experiments::Usage kDriver{"ompl_ltl", kUsage};
+
+[[noreturn]] void usage_error(const std::string& message) { tlmp::experiments::usage_error(kDriver, message); }
 
 double number(std::string_view option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    usage_error(std::string(option) + " '" + text + "': expected a number");
-  }
-  return v;
+  return tlmp::experiments::number_option(kDriver, option, text);
 }
 
 std::size_t integer(std::string_view option, const std::string& text, double low, double high) {

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
+#include <optional>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -16,13 +18,13 @@
 #include <vector>
 
 #include "tlmp/abstraction/triangulation.hpp"
-#include "tlmp/automata/translate.hpp"
 #include "tlmp/hybrid/supervisor.hpp"
 #include "tlmp/logic/parse.hpp"
 #include "tlmp/logic/print.hpp"
 #include "tlmp/logic/random.hpp"
 #include "tlmp/logic/semantics.hpp"
 #include "tlmp/planning/plan.hpp"
+#include "tlmp/planning/task.hpp"
 #include "tlmp/verify/certificate.hpp"
 #include "tlmp/verify/continuous.hpp"
 #include "tlmp/verify/trajectory.hpp"
@@ -234,27 +236,18 @@ lo::Formula draw_formula(std::mt19937_64& rng, const std::vector<std::string>& n
   return lo::random_formula(rng, names, size, lo::OperatorWeights::ltl_without_next());
 }
 
-/// A world's task: the triangulation, the automaton and the planner (which borrows t).
-struct Task {
-  lo::Formula phi = lo::Formula::tt();
-  std::unique_ptr<au::Buchi> b;
-  std::unique_ptr<pl::Planner> planner;
-};
-
-/// A formula with a plan from x0, drawn up to `attempts` times; translation or product limits
-/// count as a failed draw.
-std::optional<Task> satisfiable_task(std::mt19937_64& rng, const ab::Triangulation& t,
-                                     const ab::Point& x0, const CampaignOptions& o,
-                                     bool prefer_safety, std::size_t& draws) {
+/// A formula with a plan from x0 on the world's scene (planning::Task, Algorithm 1), drawn up
+/// to `attempts` times; translation or product limits count as a failed draw.
+std::optional<pl::Task> satisfiable_task(std::mt19937_64& rng,
+                                         const std::shared_ptr<const pl::Scene>& scene,
+                                         const CampaignOptions& o, bool prefer_safety,
+                                         std::size_t& draws) {
   for (draws = 1; draws <= o.formula_attempts; ++draws) {
-    const lo::Formula phi = draw_formula(rng, t.region_names(), o, prefer_safety);
+    const lo::Formula phi = draw_formula(rng, scene->triangulation.region_names(), o, prefer_safety);
     if (phi.is_constant()) continue;
     try {
-      Task task;
-      task.phi = phi;
-      task.b = std::make_unique<au::Buchi>(au::translate(phi, pl::translate_options_for(t, phi)));
-      task.planner = std::make_unique<pl::Planner>(t, *task.b, x0);
-      if (task.planner->plan().satisfiable) return task;
+      pl::Task task(scene, phi);
+      if (task.plan().satisfiable) return task;
     } catch (const std::exception&) {
       // a limit: draw another formula
     }
@@ -346,25 +339,25 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
   const ab::Workspace w = draw_case_world(rng, o);
   r.regions = w.regions.size();
   r.holes = w.holes.size();
-  std::optional<ab::Triangulation> triangulation;
+  std::shared_ptr<const pl::Scene> scene;
   try {
-    triangulation.emplace(ab::triangulate(w, w.mesh));
-  } catch (const ab::TriangulationError& e) {
+    scene = std::make_shared<const pl::Scene>(pl::make_scene(w, {}, "the case's world"));
+  } catch (const pl::TaskError& e) {
     r.untriangulable = true;
     r.failure_note = one_line(e.what());
     return;
   }
-  const ab::Triangulation& t = *triangulation;
+  const ab::Triangulation& t = scene->triangulation;
   r.triangles = t.num_triangles();
 
   // Sampled cases favour tasks with a safety conjunct: what missed transitions can break.
-  std::optional<Task> task =
-      satisfiable_task(rng, t, *w.initial, o, r.mode == CaseMode::Sampled, r.formula_draws);
+  std::optional<pl::Task> task =
+      satisfiable_task(rng, scene, o, r.mode == CaseMode::Sampled, r.formula_draws);
   if (!task) {
     r.skipped = true;
     return;
   }
-  r.formula = lo::to_string(task->phi);
+  r.formula = lo::to_string(task->formula());
 
   hy::ExecutionOptions execution;
   execution.mode = r.mode == CaseMode::Sampled ? hy::SupervisionMode::Sampled
@@ -377,7 +370,7 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
   adversary.seed = r.seed;
   r.teleports = adversary.teleports;
   const hy::ExecutionResult run =
-      hy::run_closed_loop(t, *task->b, *task->planner, *w.initial, execution, adversary);
+      hy::run_closed_loop(t, task->automaton(), task->planner(), task->start(), execution, adversary);
   r.accepted = run.accepted;
   r.supervisor_violated = run.violated;
   r.crossings = run.crossings;
@@ -386,23 +379,23 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
 
   const bool event_driven = r.mode == CaseMode::EventDriven;
   const std::vector<ControllerUse> uses =
-      used_controllers(t, task->planner->plan(), run, event_driven);
+      used_controllers(t, task->planner().plan(), run, event_driven);
   const CertificateReport report = check_controllers(t, w, uses, certificate_options(o, r.seed));
   r.controllers = uses.size();
   r.certified = report.ok();
 
-  r.discrete = lo::evaluate(task->phi, run.observed_word);
+  r.discrete = lo::evaluate(task->formula(), run.observed_word);
   const TimedPath path = timed_path(run.trajectory);
   VerifyOptions closed;
-  const Verdict closed_verdict = verify_trajectory(w, task->phi, path, closed);
+  const Verdict closed_verdict = verify_trajectory(w, task->formula(), path, closed);
   r.continuous_closed = closed_verdict.formula_holds;
   r.robustness = closed_verdict.robustness.value_or(0);
   VerifyOptions entered;
   entered.boundaries = BoundaryConvention::Entered;
   entered.robustness = false;
-  r.continuous_entered = verify_trajectory(w, task->phi, path, entered).formula_holds;
+  r.continuous_entered = verify_trajectory(w, task->formula(), path, entered).formula_holds;
   r.discrete_continuous_agree = r.discrete == r.continuous_entered;
-  if (!event_driven) r.unseen_safety_violation = unseen_safety_violation(w, task->phi, path, run);
+  if (!event_driven) r.unseen_safety_violation = unseen_safety_violation(w, task->formula(), path, run);
   check_properties(r);
 }
 

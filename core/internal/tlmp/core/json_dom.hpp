@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Internal (not a public header: it exposes nlohmann-json): the strict JSON reading shared by
-/// the world files (abstraction) and the trajectory files (verify). A SAX-built DOM that
+/// the world files (abstraction) and the trajectory files (hybrid). A SAX-built DOM that
 /// rejects a field given twice and keeps the byte offset of a syntax error, so that messages
 /// read `SOURCE:LINE:COLUMN: …` and `SOURCE: PATH: …`, and the value descriptions used in them.
 
