@@ -65,6 +65,25 @@ struct Setup {
   std::vector<double> reversed_cost;   ///< the metric costs of `reversed`'s edges
 };
 
+/// A reversed into `reversed`, with `cost` (one per edge of A) carried along into
+/// `reversed_cost`: what BGL's backward searches from the goals run on.
+void reverse(const au::Product& a, const std::vector<double>& cost, au::CsrGraph& reversed,
+             std::vector<double>& reversed_cost) {
+  std::vector<std::uint32_t> count(a.num_states() + 1, 0);
+  for (const std::uint32_t v : a.graph.targets) ++count[v + 1];
+  for (std::size_t v = 1; v < count.size(); ++v) count[v] += count[v - 1];
+  reversed.offsets = count;
+  reversed.targets.resize(a.num_edges());
+  reversed_cost.resize(a.num_edges());
+  for (std::uint32_t u = 0; u < a.num_states(); ++u) {
+    for (std::uint32_t e = a.graph.first_edge(u); e < a.graph.end_edge(u); ++e) {
+      const std::uint32_t slot = count[a.graph.targets[e]]++;
+      reversed.targets[slot] = u;
+      reversed_cost[slot] = cost[e];
+    }
+  }
+}
+
 Setup make_setup() {
   ab::Point x0 = ab::Point::Zero();
   Setup s{tlmp::bench::grid_world(kGridSide, x0), {}, {}, {}, {}, {}, {}, {}};
@@ -84,20 +103,7 @@ Setup make_setup() {
     if (s.a.halting[p] && s.a.system[p] != au::Product::kStart) s.goals.push_back(p);
   }
   // A reversed with the metric cost of each edge carried along.
-  const std::vector<double> cost = bg::product_edge_costs(s.a, s.metric);
-  std::vector<std::uint32_t> count(s.a.num_states() + 1, 0);
-  for (const std::uint32_t v : s.a.graph.targets) ++count[v + 1];
-  for (std::size_t v = 1; v < count.size(); ++v) count[v] += count[v - 1];
-  s.reversed.offsets = count;
-  s.reversed.targets.resize(s.a.num_edges());
-  s.reversed_cost.resize(s.a.num_edges());
-  for (std::uint32_t u = 0; u < s.a.num_states(); ++u) {
-    for (std::uint32_t e = s.a.graph.first_edge(u); e < s.a.graph.end_edge(u); ++e) {
-      const std::uint32_t slot = count[s.a.graph.targets[e]]++;
-      s.reversed.targets[slot] = u;
-      s.reversed_cost[slot] = cost[e];
-    }
-  }
+  reverse(s.a, bg::product_edge_costs(s.a, s.metric), s.reversed, s.reversed_cost);
   return s;
 }
 
@@ -213,6 +219,28 @@ void hops_bgl(benchmark::State& state) {
   const Setup& s = setup();
   for (auto _ : state) benchmark::DoNotOptimize(bgl_hops(s.reversed, s.goals));
 }
+/// The BGL side with A's reversal inside the timing, as the hand-written Dijkstra pass does it
+/// (the hops pass needs no reversed copy).
+void hops_reversing_bgl(benchmark::State& state) {
+  const Setup& s = setup();
+  const std::vector<double> cost = bg::product_edge_costs(s.a, s.hops);
+  for (auto _ : state) {
+    au::CsrGraph reversed;
+    std::vector<double> reversed_cost;
+    reverse(s.a, cost, reversed, reversed_cost);
+    benchmark::DoNotOptimize(bgl_hops(reversed, s.goals));
+  }
+}
+void dijkstra_reversing_bgl(benchmark::State& state) {
+  const Setup& s = setup();
+  const std::vector<double> cost = bg::product_edge_costs(s.a, s.metric);
+  for (auto _ : state) {
+    au::CsrGraph reversed;
+    std::vector<double> reversed_cost;
+    reverse(s.a, cost, reversed, reversed_cost);
+    benchmark::DoNotOptimize(bgl_dijkstra(reversed, reversed_cost, s.goals));
+  }
+}
 void dijkstra_handwritten(benchmark::State& state) {
   const Setup& s = setup();
   for (auto _ : state) benchmark::DoNotOptimize(au::halting_policy(s.a, s.metric));
@@ -235,6 +263,10 @@ constexpr Pair kPairs[] = {
      "boost::breadth_first_search from the goals, reversed A given"},
     {"dijkstra", "halting_policy, real costs (backward Dijkstra from the goals)",
      "boost::dijkstra_shortest_paths from the goals, reversed A given"},
+    {"hops_reversing", "halting_policy, unit costs",
+     "A reversed, then boost::breadth_first_search from the goals"},
+    {"dijkstra_reversing", "halting_policy, real costs",
+     "A reversed, then boost::dijkstra_shortest_paths from the goals"},
 };
 
 /// The console reporter, keeping each benchmark's median CPU time per iteration (ms): the
@@ -269,8 +301,9 @@ void write_table(const std::string& path, const std::map<std::string, double>& m
       << "median of 5 repetitions; the two sides of each row give the same answer (checked "
          "before timing). The hand-written `hops` and `dijkstra` rows are the whole "
          "`halting_policy` (input checks, goals, values and successors with their ties; the "
-         "Dijkstra pass reverses A itself), BGL's rows the distances only, on a reversed A "
-         "built beforehand.\n\n"
+         "Dijkstra pass reverses A itself). BGL's `hops` and `dijkstra` rows are the distances only, "
+         "on a reversed A built beforehand; its `_reversing` rows reverse A inside the timing, "
+         "which a policy on BGL would have to do (it would still lack the successors).\n\n"
       << "| task | hand-written | ms | Boost.Graph | ms | BGL / hand-written |\n"
       << "|---|---|--:|---|--:|--:|\n";
   for (const Pair& p : kPairs) {
@@ -307,7 +340,10 @@ int main(int argc, char** argv) {
            {"scc_handwritten", scc_handwritten}, {"scc_bgl", scc_bgl},
            {"reach_handwritten", reach_handwritten}, {"reach_bgl", reach_bgl},
            {"hops_handwritten", hops_handwritten}, {"hops_bgl", hops_bgl},
-           {"dijkstra_handwritten", dijkstra_handwritten}, {"dijkstra_bgl", dijkstra_bgl}}) {
+           {"dijkstra_handwritten", dijkstra_handwritten}, {"dijkstra_bgl", dijkstra_bgl},
+           {"hops_reversing_handwritten", hops_handwritten}, {"hops_reversing_bgl", hops_reversing_bgl},
+           {"dijkstra_reversing_handwritten", dijkstra_handwritten},
+           {"dijkstra_reversing_bgl", dijkstra_reversing_bgl}}) {
     benchmark::RegisterBenchmark(name, function)
         ->Unit(benchmark::kMillisecond)
         ->Repetitions(5)
