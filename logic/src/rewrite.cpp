@@ -180,8 +180,9 @@ class Simplifier {
   // F X g = X F g and G X g = X G g, rather than in: F and G then sit directly over their
   // operand, where F(g U h) = F h, G(g R h) = G h, F e = e and G u = u can see it, and the X's
   // of sibling operands meet at the top, where X f & X g = X(f & g) merges them.
-  static Formula simplify_finally(Formula f) {
+  Formula simplify_finally(Formula f) {
     if (f.is_eventual()) return f;                                         // F e = e
+    if (has_step_pair(f, false)) return Formula::tt();                     // F(c | X d), !c ⇒ d
     if (f.is(Op::Next)) return Formula::X(Formula::F(f.child(0)));         // F X g = X F g
     if (f.is(Op::Until)) return Formula::F(f.child(1));                    // F(g U h) = F h
     if (f.is(Op::StrongRelease)) {                                         // F(g M h) = F(g & h)
@@ -190,14 +191,28 @@ class Simplifier {
     return Formula::F(f);
   }
 
-  static Formula simplify_globally(Formula f) {
+  Formula simplify_globally(Formula f) {
     if (f.is_universal()) return f;                                        // G u = u
+    if (has_step_pair(f, true)) return Formula::ff();                      // G(c & X d), d ⇒ !c
     if (f.is(Op::Next)) return Formula::X(Formula::G(f.child(0)));         // G X g = X G g
     if (f.is(Op::Release)) return Formula::G(f.child(1));                  // G(g R h) = G h
     if (f.is(Op::WeakUntil)) {                                             // G(g W h) = G(g | h)
       return Formula::G(Formula::Or({f.child(0), f.child(1)}));
     }
     return Formula::G(f);
+  }
+
+  /// F(c | X d) is valid when !c ⇒ d: if c never holds, then !c, hence d, holds at position 1.
+  /// Dually G(c & X d) is unsatisfiable when d ⇒ !c (G(!p & X p)). `conjunction` picks G.
+  bool has_step_pair(Formula f, bool conjunction) {
+    if (!f.is(conjunction ? Op::And : Op::Or)) return false;
+    for (Formula c : f.children()) {
+      for (Formula x : f.children()) {
+        if (!x.is(Op::Next) || x == c) continue;
+        if (conjunction ? implies(x.child(0), negation(c)) : implies(negation(c), x.child(0))) return true;
+      }
+    }
+    return false;
   }
 
   // ---- binary temporal operators ----
@@ -441,12 +456,63 @@ class Simplifier {
     return false;
   }
 
+  /// The weak forms of | and their duals of &: (a U b) | G a = a W b, which is W's definition,
+  /// and F(c & e) | G !c = !c W (c & e) for eventual operands e (the first c after which c & e
+  /// holds also satisfies e, because e ≡ F e, so F(c & e) = !c U (c & e)); dually
+  /// (a R b) & F a = a M b and G(!c | u) & F c = c M (!c | u) for universal u. A G a that found
+  /// a partner is dropped (it is part of every W made from it). Each rewrite shrinks the tree.
+  std::vector<Formula> weaken(std::vector<Formula> ops, bool conjunction) {
+    const Op always = conjunction ? Op::Finally : Op::Globally;
+    const Op strong = conjunction ? Op::Release : Op::Until;
+    const Op eventually = conjunction ? Op::Globally : Op::Finally;
+    const Op inner = conjunction ? Op::Or : Op::And;
+    auto weak = [&](Formula a, Formula b) { return conjunction ? Formula::M(a, b) : Formula::W(a, b); };
+    std::vector<bool> drop(ops.size(), false);
+    bool changed = false;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (!ops[i].is(always)) continue;
+      const Formula a = ops[i].child(0);
+      for (std::size_t j = 0; j < ops.size(); ++j) {
+        if (j == i || drop[j]) continue;
+        const Formula o = ops[j];
+        if (o.is(strong) && o.child(0) == a) {
+          ops[j] = weak(a, o.child(1));
+        } else if (o.is(eventually) && o.child(0).is(inner) && closes_under(o.child(0), a, conjunction)) {
+          ops[j] = weak(a, o.child(0));
+        } else {
+          continue;
+        }
+        drop[i] = changed = true;
+      }
+    }
+    if (!changed) return ops;
+    std::vector<Formula> kept;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (!drop[i]) kept.push_back(ops[i]);
+    }
+    return kept;
+  }
+
+  /// For |: x = c & e1 & … with !c = a and every other operand eventual; for &: x = c | u1 | …
+  /// with !c = a and every other operand universal.
+  bool closes_under(Formula x, Formula a, bool conjunction) {
+    bool found = false;
+    for (Formula c : x.children()) {
+      if (!found && negation(c) == a) {
+        found = true;
+      } else if (!(conjunction ? c.is_universal() : c.is_eventual())) {
+        return false;
+      }
+    }
+    return found;
+  }
+
   Formula simplify_and(std::vector<Formula> c) {
     Formula built = Formula::And(std::move(c));  // flattening, constants, sorting
     if (!built.is(Op::And)) return built;
     std::vector<Formula> ops(built.children().begin(), built.children().end());
     if (has_complementary_pair(ops, true)) return Formula::ff();
-    return Formula::And(merge_conjuncts(drop_redundant(std::move(ops), true)));
+    return Formula::And(merge_conjuncts(weaken(drop_redundant(std::move(ops), true), true)));
   }
 
   Formula simplify_or(std::vector<Formula> c) {
@@ -454,7 +520,7 @@ class Simplifier {
     if (!built.is(Op::Or)) return built;
     std::vector<Formula> ops(built.children().begin(), built.children().end());
     if (has_complementary_pair(ops, false)) return Formula::tt();
-    return Formula::Or(merge_disjuncts(drop_redundant(std::move(ops), false)));
+    return Formula::Or(merge_disjuncts(weaken(drop_redundant(std::move(ops), false), false)));
   }
 
   // ---- syntactic implication ----

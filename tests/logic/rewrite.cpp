@@ -344,6 +344,17 @@ TEST_CASE("simplify: U, R, W, M") {
           {"X a R X b", "X(a R b)"},
           {"X a W X b", "X(a W b)"},
           {"X a M X b", "X(a M b)"},
+          // the weak forms: (f U g) | G f = f W g, F(c & e) | G !c = !c W (c & e), and duals
+          {"(a U b) | G a", "a W b"},
+          {"(a U b) | (a U c) | G a | d", "a W (b | c) | d"},
+          {"(a R b) & F a", "a M b"},
+          {"F(a & F b) | G !a", "!a W (a & F b)"},
+          {"G(!a | G b) & F a", "a M (!a | G b)"},
+          {"F(a & b) | G !a", "F(a & b) | G !a"},   // b is not an eventuality
+          // step contradictions: F(c | X d) with !c ⇒ d, G(c & X d) with d ⇒ !c
+          {"F(a | b | X !a)", "true"},
+          {"G(a & X !a)", "false"},
+          {"G(a & X(!a | b))", "G(a & X(!a | b))"},
       },
       simplify_default);
 }
@@ -548,6 +559,17 @@ const Law kLaws[] = {
     {"(f W g) | (f W h)", "f W (g | h)"},
     {"(f M g) & (f M h)", "f M (g & h)"},
     {"(f M h) | (g M h)", "(f | g) M h"},
+    // ---- weak forms and step contradictions ----
+    {"(f U g) | G f", "f W g"},
+    {"(f U g) | (f U h) | G f", "f W (g | h)"},
+    {"(f R g) & F f", "f M g"},
+    {"F(f & F g) | G !f", "!f W (f & F g)"},           // F(c & e) = !c U (c & e)
+    {"F(f & G F g & F h) | G !f", "!f W (f & G F g & F h)"},
+    {"G(!f | G g) & F f", "f M (!f | G g)"},
+    {"F(f | X !f)", "true"},                           // F(c | X d) valid when !c ⇒ d
+    {"F(f | g | X(!f | h))", "true"},
+    {"G(f & X !f)", "false"},                          // G(c & X d) unsatisfiable when d ⇒ !c
+    {"G(f & g & X(!f & h))", "false"},
 };
 
 /// Metavariables are small random formulas: sizes up to 6 keep each side near size 15.
