@@ -137,6 +137,17 @@ class Simplifier {
 
   Formula nnf(Formula f) { return nnf_.positive(f); }
 
+  /// A sound, incomplete check that f ⇒ g (at every position of every word), memoised.
+  bool implies(Formula f, Formula g) {
+    if (f == g || g.is_tt() || f.is_ff()) return true;
+    if (f.is_tt() || g.is_ff()) return false;  // would need validity / unsatisfiability
+    auto key = std::make_pair(f.id(), g.id());
+    if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
+    bool result = implies_uncached(f, g);
+    implies_memo_.emplace(key, result);
+    return result;
+  }
+
  private:
   // ---- one bottom-up pass ----
 
@@ -527,17 +538,6 @@ class Simplifier {
 
   Formula negation(Formula f) { return nnf_.negative(f); }
 
-  /// A sound, incomplete check that f ⇒ g (at every position of every word), memoised.
-  bool implies(Formula f, Formula g) {
-    if (f == g || g.is_tt() || f.is_ff()) return true;
-    if (f.is_tt() || g.is_ff()) return false;  // would need validity / unsatisfiability
-    auto key = std::make_pair(f.id(), g.id());
-    if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
-    bool result = implies_uncached(f, g);
-    implies_memo_.emplace(key, result);
-    return result;
-  }
-
   bool implies_all(Formula f, std::span<const Formula> gs) {
     for (Formula g : gs) {
       if (!implies(f, g)) return false;
@@ -646,5 +646,7 @@ Formula simplify(Formula f, const SimplifyOptions& options) {
   Simplifier simplifier;
   return simplifier.run(options.nnf ? simplifier.nnf(f) : f);
 }
+
+bool implies(Formula f, Formula g) { return Simplifier().implies(f, g); }
 
 }  // namespace tlmp::logic

@@ -510,6 +510,40 @@ TEST_CASE("translate agrees with evaluate on recurrence and prefix-independent s
   });
 }
 
+TEST_CASE("translate agrees with evaluate on chains of F and G and on the weak forms",
+          "[property]") {
+  // Initial configurations whose states imply each other (G g & F g) and configurations whose
+  // language another contains ((F f | G g) & (F g | G h) & …), and the simplifier's weak forms
+  // (f U g) | G f = f W g and F(f & F g) | G !f = !f W (f & F g), around random f, g, h.
+  check_property("gh-q chains and weak forms around random formulas", kCases, [] {
+    Draw d = draw(some_weights());
+    std::mt19937_64 rng(d.seed ^ 0x9e3779b9);
+    const Formula g =
+        tlmp::logic::random_formula(rng, d.props, 1 + rng() % 6, OperatorWeights::ltl());
+    const Formula h =
+        tlmp::logic::random_formula(rng, d.props, 1 + rng() % 6, OperatorWeights::ltl());
+    const Formula f = d.formula;
+    auto link = [](Formula a, Formula b) { return Formula::Or({Formula::F(a), Formula::G(b)}); };
+    const std::vector<Formula> shapes = {
+        Formula::And({link(f, g), link(g, h), link(h, f)}),
+        Formula::And({link(f, g), link(g, h), Formula::G(Formula::F(f))}),
+        Formula::And({Formula::Or({Formula::U(f, g), Formula::G(h)}), link(h, g)}),
+        Formula::Or({Formula::U(f, g), Formula::G(f)}),
+        Formula::Or({Formula::F(Formula::And({f, Formula::F(g)})), Formula::G(Formula::Not(f))}),
+        Formula::G(Formula::Or({h, Formula::F(Formula::And({f, Formula::F(g)})),
+                                Formula::G(Formula::Not(f))})),
+        Formula::And({Formula::R(f, g), Formula::F(f), link(g, h)}),
+    };
+    const Formula shaped = shapes[*rc::gen::inRange<std::size_t>(0, shapes.size())];
+    const Buchi a = translate(shaped);
+    for (const LassoWord& w : words(d)) {
+      RC_LOG() << "seed " << d.seed << ": f = " << shaped << ", w = " << tlmp::logic::to_string(w)
+               << "\n";
+      RC_ASSERT(accepts(a, w) == evaluate(shaped, w));
+    }
+  });
+}
+
 TEST_CASE("translate: f and !f never accept a common word, and witnesses satisfy f", "[property]") {
   check_property("f and !f", kCases / 2, [] {
     Draw d = draw(some_weights());

@@ -8,6 +8,7 @@
 #include <optional>
 #include <utility>
 
+#include "tlmp/logic/rewrite.hpp"
 #include "vwaa.hpp"
 
 namespace tlmp::automata::translate_detail {
@@ -90,7 +91,7 @@ class VwaaBuilder {
     number_states(nnf);
     words_ = words_for(formulas_.size());
     delta_memo_.resize(formulas_.size());
-    DraftList initial = atoms(nnf);
+    DraftList initial = without_implied_states(atoms(nnf));
     std::vector<std::uint32_t> reachable = reachable_states(initial);
     merge_equal_states(initial, reachable);
     return assemble(initial, reachable);
@@ -108,6 +109,70 @@ class VwaaBuilder {
       seen_.emplace(f, 0);
     }
   }
+
+  /// The initial configurations with every state dropped that another state of the same
+  /// configuration implies (G p & F p is G p), then those made redundant by another removed.
+  /// A configuration accepts the words of the conjunction of its states (GO Sec. 3, Lemma 2),
+  /// so this keeps the language; it keeps the GBA from starting in the many configurations of
+  /// (F p1 | G p2) & (F p2 | G p3) & … whose language another one contains. Only at the start:
+  /// inside the automaton, dropping an eventuality would change which edges carry its mark.
+  DraftList without_implied_states(const DraftList& initial) {
+    std::vector<std::uint32_t> states;
+    for (const Draft& d : initial) {
+      for (std::uint32_t q = 0; q < formulas_.size(); ++q) {
+        if (contains(d.successors, q) && std::find(states.begin(), states.end(), q) == states.end())
+          states.push_back(q);
+      }
+    }
+    if (states.size() > kMaxImplicationStates) return initial;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, bool> memo;
+    auto implies = [&](std::uint32_t p, std::uint32_t q) {
+      auto [it, fresh] = memo.try_emplace({p, q}, false);
+      if (fresh) it->second = logic::implies(formulas_[p], formulas_[q]);
+      return it->second;
+    };
+    DraftList out;
+    for (Draft d : initial) {
+      for (std::uint32_t q : states) {
+        if (!contains(d.successors, q)) continue;
+        for (std::uint32_t p : states) {
+          if (p != q && contains(d.successors, p) && implies(p, q)) {
+            d.successors[q / 64] &= ~(std::uint64_t{1} << (q % 64));
+            break;
+          }
+        }
+      }
+      insert(out, std::move(d), false);
+    }
+    // C's language is contained in C''s when every state of C' is implied by one of C: of two
+    // such configurations (with C's guard implying C''s) only C' is needed.
+    auto contained = [&](const Draft& c, const Draft& wider) {
+      if (!guards_.implies(c.guard, wider.guard)) return false;
+      for (std::uint32_t q : states) {
+        if (!contains(wider.successors, q)) continue;
+        const bool implied = std::any_of(states.begin(), states.end(), [&](std::uint32_t p) {
+          return contains(c.successors, p) && implies(p, q);
+        });
+        if (!implied) return false;
+      }
+      return true;
+    };
+    std::vector<bool> dropped(out.size(), false);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      for (std::size_t j = 0; j < out.size() && !dropped[i]; ++j) {
+        if (j != i && !dropped[j] && contained(out[i], out[j])) dropped[i] = true;
+      }
+    }
+    DraftList kept;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (!dropped[i]) kept.push_back(std::move(out[i]));
+    }
+    return kept;
+  }
+
+  /// Beyond this many distinct states in the initial configurations the pairwise implication
+  /// checks are skipped (they are quadratic; the benchmark formulas have a few dozen).
+  static constexpr std::size_t kMaxImplicationStates = 128;
 
   void add_state(Formula f) {
     if (ids_.contains(f)) return;

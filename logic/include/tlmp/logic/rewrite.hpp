@@ -27,4 +27,9 @@ struct SimplifyOptions {
 /// checked against `evaluate` by property tests.
 Formula simplify(Formula f, const SimplifyOptions& options = {});
 
+/// A sound, incomplete check that f implies g at every position of every word (G(f -> g) is
+/// valid): the syntactic implication the simplifier decides with (docs/rewriting.md). Both in
+/// negation normal form. False means "not shown", not "does not imply".
+bool implies(Formula f, Formula g);
+
 }  // namespace tlmp::logic
