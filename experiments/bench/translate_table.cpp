@@ -5,7 +5,10 @@
 // a tidy CSV (one row per formula and tool) for experiments/run-all and plot.
 //
 //   bench_translate [--families and-f,and-gf,…] [--spin-timeout S] [--no-spin] [--max-n N]
-//                   [--quick] [--csv FILE]
+//                   [--quick] [--csv FILE] [--write-sizes FILE]
+//
+// tlmp-sizes.tsv beside the formulas holds tlmp's state count per formula as last recorded:
+// a formula now larger is listed as a regression and the exit status is 1.
 //
 // Edges are counted as LTL2BA and SPIN count them: guards to one target are one edge. Times are
 // wall-clock of the whole translation (tlmp in-process, best of 3; SPIN the whole process).
@@ -25,6 +28,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <sys/wait.h>
 #include <variant>
 #include <vector>
@@ -65,6 +69,8 @@ constexpr std::string_view kUsage = R"(usage: bench_translate [options]
   --quick            CI smoke run (under a minute): --max-n 4 and --spin-timeout 1 unless given
   --csv FILE         also write one CSV row per formula and tool:
                      family,n,formula,tool,states,edges,ms,timeout
+  --write-sizes FILE write tlmp's state counts as a table like tlmp-sizes.tsv (the bound that
+                     later runs check: a formula with more states is a regression, exit 1)
   --help             this text
 )";
 
@@ -78,6 +84,32 @@ struct Options {
   bool spin = true;
   int max_n = 1000;
   std::optional<std::string> csv;
+  std::optional<std::string> write_sizes;
+};
+
+/// tlmp's recorded state counts: family, n, states (tlmp-sizes.tsv).
+using Recorded = std::map<std::pair<std::string, int>, std::size_t>;
+
+Recorded read_recorded(const fs::path& tsv) {
+  Recorded sizes;
+  std::ifstream in(tsv);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("family\t", 0) == 0) continue;
+    std::stringstream ss(line);
+    std::string family, n, states;
+    std::getline(ss, family, '\t');
+    std::getline(ss, n, '\t');
+    std::getline(ss, states, '\t');
+    sizes[{family, std::stoi(n)}] = std::stoul(states);
+  }
+  return sizes;
+}
+
+/// What a run checks and records beside its tables.
+struct Record {
+  const Recorded* bound;
+  std::vector<std::string> regressions;
+  std::vector<std::tuple<std::string, int, std::size_t>> sizes;
 };
 
 std::optional<std::size_t> parse_count(const std::string& cell) {
@@ -192,7 +224,7 @@ struct Totals {
 
 void run_family(const std::string& family, const fs::path& file,
                 const std::map<std::pair<std::string, int>, Reference>& refs, const Options& options,
-                std::vector<std::string>& larger_rows, CsvFile* csv) {
+                std::vector<std::string>& larger_rows, Record& record, CsvFile* csv) {
   std::cout << "\n### " << family << "\n\n"
             << "| n | tlmp states | tlmp edges | tlmp ms | spin states | spin edges | spin ms | ltl2ba states | ltl2ba edges | spot states | spot edges |\n"
             << "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -233,6 +265,13 @@ void run_family(const std::string& family, const fs::path& file,
       larger_rows.push_back(family + " " + std::to_string(n) + ": tlmp " + std::to_string(*ours.states) +
                             " > Spot " + std::to_string(*ref.spot.states) + "   " + line);
     }
+    if (ours.states) {
+      record.sizes.emplace_back(family, n, *ours.states);
+      if (auto it = record.bound->find({family, n}); it != record.bound->end() && *ours.states > it->second) {
+        record.regressions.push_back(family + " " + std::to_string(n) + ": " + std::to_string(*ours.states) +
+                                     " states, recorded " + std::to_string(it->second) + "   " + line);
+      }
+    }
     if (ours.states && ref.ltl2ba.states && ref.spot.states) {
       ++totals.rows_all;
       totals.tlmp += *ours.states;
@@ -269,6 +308,8 @@ Options parse_options(int argc, char** argv) {
       quick = true;
     } else if (a == "--csv") {
       o.csv = value();
+    } else if (a == "--write-sizes") {
+      o.write_sizes = value();
     } else if (a == "--help") {
       std::cout << kUsage;
       std::exit(0);
@@ -306,12 +347,24 @@ int main(int argc, char** argv) try {
   std::cout << "## Translator sizes: tlmp and SPIN measured in this run; LTL2BA 1.3 and Spot 2.12.1 "
                "from reference-sizes.tsv\n";
   std::vector<std::string> larger_rows;
-  for (const auto& family : options.families) 
-    run_family(family, dir / (family + ".ltl"), refs, options, larger_rows, csv ? &*csv : nullptr);
+  const Recorded bound = read_recorded(dir / "tlmp-sizes.tsv");
+  Record record{&bound, {}, {}};
+  for (const auto& family : options.families)
+    run_family(family, dir / (family + ".ltl"), refs, options, larger_rows, record, csv ? &*csv : nullptr);
   std::cout << "\n### Rows where tlmp has more states than LTL2BA or Spot\n\n";
   if (larger_rows.empty()) std::cout << "none\n";
   for (const auto& row : larger_rows) std::cout << "- " << row << '\n';
-  return 0;
+  std::cout << "\n### Rows where tlmp has more states than recorded in tlmp-sizes.tsv\n\n";
+  if (record.regressions.empty()) std::cout << "none (" << bound.size() << " formulas recorded)\n";
+  for (const auto& row : record.regressions) std::cout << "- " << row << '\n';
+  if (options.write_sizes) {
+    std::ofstream out(*options.write_sizes);
+    out << "# tlmp's states per benchmark formula, written by bench_translate --write-sizes: the\n"
+           "# bound that bench_translate checks (a formula with more states is a regression).\n"
+           "family\tn\tstates\n";
+    for (const auto& [family, n, states] : record.sizes) out << family << '\t' << n << '\t' << states << '\n';
+  }
+  return record.regressions.empty() ? 0 : 1;
 } catch (const std::exception& e) {
   std::cerr << "bench_translate: error: " << e.what() << '\n';
   return 2;
