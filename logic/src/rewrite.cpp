@@ -236,10 +236,25 @@ class Simplifier {
     return std::nullopt;
   }
 
+  /// f U (h | G f) = f W h: where G f releases the U, f has held all along (f U G f = G f);
+  /// dually f R (h & F f) = f M h. `release` picks the dual.
+  static std::optional<Formula> weak_form(Formula f, Formula g, bool release) {
+    const Formula closing = release ? Formula::F(f) : Formula::G(f);
+    if (g == closing) return g;
+    if (!g.is(release ? Op::And : Op::Or)) return std::nullopt;
+    std::vector<Formula> rest;
+    for (Formula c : g.children()) {
+      if (c != closing) rest.push_back(c);
+    }
+    if (rest.size() == g.num_children()) return std::nullopt;
+    return release ? Formula::M(f, Formula::And(rest)) : Formula::W(f, Formula::Or(rest));
+  }
+
   Formula simplify_until(Formula f, Formula g) {
     if (g.is_eventual()) return g;                                  // f U e = e: f U e ⇒ F e = e
     if (implies(f, g)) return g;                                    // f U g = g
     if (implies(negation(f), g)) return Formula::F(g);              // G(f | g) makes U = F
+    if (auto w = weak_form(f, g, false)) return *w;                 // f U (h | G f) = f W h
     if (g.is(Op::Until) && g.child(0) == f) return g;               // f U (f U h) = f U h
     if (f.is(Op::Until) && f.child(1) == g) return f;               // (h U g) U g = h U g
     if (auto x = pull_next(Op::Until, f, g)) return *x;
@@ -250,6 +265,7 @@ class Simplifier {
     if (g.is_universal()) return g;                                 // f R u = u: u = G u ⇒ f R u
     if (implies(g, f)) return g;                                    // f R g = g
     if (implies(f, negation(g))) return Formula::G(g);              // f & g never: R = G
+    if (auto m = weak_form(f, g, true)) return *m;                  // f R (h & F f) = f M h
     if (g.is(Op::Release) && g.child(0) == f) return g;             // f R (f R h) = f R h
     if (f.is(Op::Release) && f.child(1) == g) return f;             // (h R g) R g = h R g
     if (auto x = pull_next(Op::Release, f, g)) return *x;

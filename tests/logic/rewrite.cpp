@@ -346,6 +346,8 @@ TEST_CASE("simplify: U, R, W, M") {
           {"X a M X b", "X(a M b)"},
           // the weak forms: (f U g) | G f = f W g, F(c & e) | G !c = !c W (c & e), and duals
           {"(a U b) | G a", "a W b"},
+          {"a U (b | c | G a)", "a W (b | c)"},
+          {"a R (b & F a)", "a M b"},
           {"(a U b) | (a U c) | G a | d", "a W (b | c) | d"},
           {"(a R b) & F a", "a M b"},
           {"F(a & F b) | G !a", "!a W (a & F b)"},
@@ -560,6 +562,10 @@ const Law kLaws[] = {
     {"(f M g) & (f M h)", "f M (g & h)"},
     {"(f M h) | (g M h)", "(f | g) M h"},
     // ---- weak forms and step contradictions ----
+    {"f U (g | G f)", "f W g"},
+    {"f U G f", "G f"},
+    {"f R (g & F f)", "f M g"},
+    {"f R F f", "F f"},
     {"(f U g) | G f", "f W g"},
     {"(f U g) | (f U h) | G f", "f W (g | h)"},
     {"(f R g) & F f", "f M g"},
