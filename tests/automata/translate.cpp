@@ -499,6 +499,11 @@ TEST_CASE("translate agrees with evaluate on recurrence and prefix-independent s
         Formula::F(Formula::And({g, v})),
         Formula::G(Formula::And({Formula::Or({g, v}), Formula::Or({f, u})})),
         Formula::And({Formula::F(Formula::And({g, u})), Formula::G(Formula::Or({h, v}))}),
+        // F(x | y) = F x | F y to pull u and v out, then F g & F h absorb their twins
+        Formula::And({Formula::F(g), Formula::F(h),
+                      Formula::F(Formula::Or({Formula::And({g, u}), Formula::And({h, v})}))}),
+        Formula::And({Formula::F(g), Formula::F(Formula::Or({Formula::And({g, v}),
+                                                             Formula::And({f, Formula::F(Formula::G(Formula::Not(h)))})}))}),
     };
     const Formula shaped = shapes[*rc::gen::inRange<std::size_t>(0, shapes.size())];
     const Buchi a = translate(shaped);

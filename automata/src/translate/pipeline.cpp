@@ -60,6 +60,7 @@ class RecurrenceForm {
     Formula g = Formula::make(f.op(), children);
     if (eventualities_ && (g.is(Op::Globally) || g.is(Op::Finally))) g = pull_prefix_independent(g);
     if (g.is(Op::Globally)) g = split_globally(g);
+    if (eventualities_ && g.is(Op::And)) g = absorb_in_disjuncts(g);
     memo_.emplace(f, g);
     return g;
   }
@@ -70,6 +71,17 @@ class RecurrenceForm {
   static Formula pull_prefix_independent(Formula g) {
     const Op inner = g.is(Op::Globally) ? Op::Or : Op::And;
     const Formula body = g.child(0);
+    if (g.is(Op::Finally) && body.is(Op::Or)) {
+      // F(x | y) = F x | F y, where it lets a disjunct pull its prefix-independent part out.
+      std::vector<Formula> disjuncts;
+      bool pulled = false;
+      for (Formula c : body.children()) {
+        const Formula f = pull_prefix_independent(Formula::F(c));
+        pulled = pulled || f != Formula::F(c);
+        disjuncts.push_back(f);
+      }
+      return pulled ? Formula::Or(disjuncts) : g;
+    }
     if (!body.is(inner)) return g;
     std::vector<Formula> independent;
     std::vector<Formula> rest;
@@ -81,6 +93,49 @@ class RecurrenceForm {
         g.is(Op::Globally) ? Formula::G(Formula::Or(rest)) : Formula::F(Formula::And(rest));
     independent.push_back(pulled);
     return inner == Op::Or ? Formula::Or(independent) : Formula::And(independent);
+  }
+
+  /// s & ((c & d) | e) = s & (d | e) when s ⇒ c: conjuncts of a disjunct that a sibling of
+  /// the disjunction implies are dropped (F a & F b & ((F a & F G c) | (F b & F G d)) becomes
+  /// F a & F b & (F G c | F G d), where the pulled-out F's of the line above meet their twins).
+  Formula absorb_in_disjuncts(Formula g) {
+    std::vector<Formula> children(g.children().begin(), g.children().end());
+    bool changed = false;
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      if (!children[i].is(Op::Or)) continue;
+      auto implied = [&](Formula c) {
+        for (std::size_t j = 0; j < children.size(); ++j) {
+          if (j != i && logic::implies(children[j], c)) return true;
+        }
+        return false;
+      };
+      std::vector<Formula> disjuncts;
+      for (Formula d : children[i].children()) {
+        if (!d.is(Op::And)) {
+          disjuncts.push_back(d);
+          continue;
+        }
+        std::vector<Formula> kept;
+        for (Formula c : d.children()) {
+          if (!implied(c)) kept.push_back(c);
+        }
+        changed = changed || kept.size() != d.num_children();
+        disjuncts.push_back(Formula::And(kept));
+      }
+      children[i] = Formula::Or(disjuncts);
+      // A disjunction left with prefix-independent disjuncts only (F G a | F G !a) is simplified
+      // again, then put in this form again: it may now be valid (G F a | G F !a) or merge
+      // (F(G a | G !a) waits in one state where two disjuncts start two automata).
+      const bool independent =
+          std::all_of(disjuncts.begin(), disjuncts.end(),
+                      [](Formula d) { return d.is_eventual() && d.is_universal(); });
+      if (independent && !resimplifying_) {
+        resimplifying_ = true;
+        children[i] = (*this)(logic::simplify(children[i]));
+        resimplifying_ = false;
+      }
+    }
+    return changed ? Formula::And(children) : g;
   }
 
   Formula split_globally(Formula g) {
@@ -146,6 +201,7 @@ class RecurrenceForm {
   }
 
   bool eventualities_;
+  bool resimplifying_ = false;
   std::unordered_map<Formula, Formula> memo_;
 };
 
