@@ -600,6 +600,7 @@ class Simplifier {
       case Op::Until: {  // b ⇒ a U b; U is monotonic in both operands
         Formula a = g.child(0), b = g.child(1);
         if (implies(f, b)) return true;
+        if (shifted_until_implies(f, a, b)) return true;
         return f.is(Op::Until) && implies(f.child(0), a) && implies(f.child(1), b);
       }
       case Op::WeakUntil: {  // b ⇒ a W b; G a ⇒ a W b; c U d ⇒ c W d; W is monotonic
@@ -623,6 +624,14 @@ class Simplifier {
       default:
         return false;
     }
+  }
+
+  /// X(c U d) ⇒ (X e) U b when c ⇒ e, d ⇒ e and d ⇒ b: if d holds first at j ≥ 1 (after c
+  /// from 1), then b holds at j and e at 1 … j, which is X e at 0 … j − 1.
+  bool shifted_until_implies(Formula f, Formula a, Formula b) {
+    if (!f.is(Op::Next) || !f.child(0).is(Op::Until) || !a.is(Op::Next)) return false;
+    const Formula c = f.child(0).child(0), d = f.child(0).child(1), e = a.child(0);
+    return implies(d, b) && implies(d, e) && implies(c, e);
   }
 
   /// Rules decided by the shape of the hypothesis f.

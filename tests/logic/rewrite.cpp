@@ -502,6 +502,8 @@ const Law kLaws[] = {
     {"X F f & F f", "X F f"},                          // k ⇒ e gives X k ⇒ e
     {"(f U g) & (f | g)", "f U g"},                    // f U g ⇒ f | g
     {"(f U g) & F g", "f U g"},                        // f U g ⇒ F g
+    {"X(f U (f & g)) & (X f U g)", "X(f U (f & g))"},  // X(c U d) ⇒ X e U b: c, d ⇒ e, d ⇒ b
+    {"(X f U g) | X(!f R (!f | !g))", "true"},
     {"(f W g) & (f | g)", "f W g"},                    // f W g ⇒ f | g
     {"(f R g) & g", "f R g"},                          // f R g ⇒ g
     {"(f M g) & g", "f M g"},                          // f M g ⇒ g
