@@ -532,6 +532,8 @@ TEST_CASE("translate agrees with evaluate on chains of F and G and on the weak f
     const std::vector<Formula> shapes = {
         Formula::And({link(f, g), link(g, h), link(h, f)}),
         Formula::And({link(f, g), link(g, h), Formula::G(Formula::F(f))}),
+        Formula::And({Formula::Or({Formula::G(Formula::F(f)), Formula::F(Formula::G(g))}),
+                      Formula::Or({Formula::G(Formula::F(g)), Formula::F(Formula::G(h))})}),
         Formula::And({Formula::Or({Formula::U(f, g), Formula::G(h)}), link(h, g)}),
         Formula::Or({Formula::U(f, g), Formula::G(f)}),
         Formula::Or({Formula::F(Formula::And({f, Formula::F(g)})), Formula::G(Formula::Not(f))}),
