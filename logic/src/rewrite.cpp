@@ -512,12 +512,52 @@ class Simplifier {
         drop[i] = changed = true;
       }
     }
+    if (!conjunction) changed = guarded_wait(ops, drop) || changed;
     if (!changed) return ops;
     std::vector<Formula> kept;
     for (std::size_t i = 0; i < ops.size(); ++i) {
       if (!drop[i]) kept.push_back(ops[i]);
     }
     return kept;
+  }
+
+  /// G !b | ((x | (!b U d)) U b) = (x | (!b W d)) W b for a boolean d: before the first b the
+  /// two inner forms agree (a G !b there would contradict that b), and if b never comes,
+  /// G !b makes !b W d, hence the whole W, hold; G !b implies the W, so it goes. ("If b ever
+  /// holds, then until it …", the response-chain patterns.) Marks the G !b in `drop`.
+  bool guarded_wait(std::vector<Formula>& ops, std::vector<bool>& drop) {
+    bool changed = false;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (drop[i] || !ops[i].is(Op::Globally)) continue;
+      const Formula not_b = ops[i].child(0);
+      for (std::size_t j = 0; j < ops.size(); ++j) {
+        const Formula o = ops[j];
+        if (j == i || drop[j] || !o.is(Op::Until) || negation(o.child(1)) != not_b) continue;
+        auto weakened = [&](Formula c) -> std::optional<Formula> {
+          if (c.is(Op::Until) && c.child(0) == not_b && c.child(1).is_boolean()) {
+            return Formula::W(c.child(0), c.child(1));
+          }
+          return std::nullopt;
+        };
+        const Formula a = o.child(0);
+        std::optional<Formula> a_weak = weakened(a);
+        if (!a_weak && a.is(Op::Or)) {
+          std::vector<Formula> disjuncts;
+          bool any = false;
+          for (Formula c : a.children()) {
+            const std::optional<Formula> w = weakened(c);
+            any = any || w.has_value();
+            disjuncts.push_back(w.value_or(c));
+          }
+          if (any) a_weak = Formula::Or(disjuncts);
+        }
+        if (!a_weak) continue;
+        ops[j] = Formula::W(*a_weak, o.child(1));
+        drop[i] = changed = true;
+        break;
+      }
+    }
+    return changed;
   }
 
   /// For |: x = c & e1 & … with !c = a and every other operand eventual; for &: x = c | u1 | …

@@ -348,6 +348,8 @@ TEST_CASE("simplify: U, R, W, M") {
           {"(a U b) | G a", "a W b"},
           {"a U (b | c | G a)", "a W (b | c)"},
           {"a R (b & F a)", "a M b"},
+          {"G !b | ((c | (!b U d)) U b)", "(c | !b W d) W b"},
+          {"G !b | ((c | (!b U (d & X d))) U b)", "G !b | ((c | (!b U (d & X d))) U b)"},
           {"(a U b) | (a U c) | G a | d", "a W (b | c) | d"},
           {"(a R b) & F a", "a M b"},
           {"F(a & F b) | G !a", "!a W (a & F b)"},
@@ -564,6 +566,8 @@ const Law kLaws[] = {
     {"(f M g) & (f M h)", "f M (g & h)"},
     {"(f M h) | (g M h)", "(f | g) M h"},
     // ---- weak forms and step contradictions ----
+    {"G !f | ((g | (!f U (a & !b))) U f)", "(g | (!f W (a & !b))) W f"},
+    {"G !f | ((!f U a) U f)", "(!f W a) W f"},
     {"f U (g | G f)", "f W g"},
     {"f U G f", "G f"},
     {"f R (g & F f)", "f M g"},
