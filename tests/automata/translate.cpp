@@ -289,6 +289,41 @@ TEST_CASE("translate: exact sizes of small automata") {
   }
 }
 
+TEST_CASE("translate: benchmark formulas where the reductions reach Spot's sizes") {
+  // Spot 2.12.1's sizes (experiments/benchmarks/ltl/reference-sizes.tsv), each reached by one
+  // reduction; the language is checked against the oracle on random words.
+  struct Row {
+    const char* formula;
+    std::size_t states;
+  };
+  const std::vector<Row> rows = {
+      {"(p0 U p1) | G p0", 2},                    // hkrss 50: (f U g) | G f = f W g
+      {"G !p1 | F(p1 & F p0)", 3},                // dac 8: F(c & e) | G !c = !c W (c & e)
+      {"F p2 -> (p0 -> (!p2 U (p3 & !p2))) U p2", 3},  // dac 27: G !b | (.. !b U d ..) U b
+      {"G(p1 -> (p3 & X(!p2 U p4) -> X(!p2 U (p4 & F p0))) U (p2 | G(p3 & X(!p2 U p4) -> "
+       "X(!p2 U (p4 & F p0)))))",
+       9},                                        // dac 45: f U (g | G f) = f W g
+      {"(X p0 U p1) | !X(p0 U (p0 & p1))", 1},    // sb 12: valid by X(c U d) => X e U b
+      {"!((G(p1 | F G p0) & G(p2 | F G !p0)) | G p1 | G p2)", 4},  // sb 24: absorption
+      {"G((p0 & p1 & !p2 & X p2) -> X(p3 | X(!p1 | p3)))", 3},     // hkrss 29: safety minimised
+      {"(F p1 | G p2) & (F p2 | G p3) & (F p3 | G p4) & (F p4 | G p5)", 41},  // gh-q 4 (Spot 42)
+  };
+  std::mt19937_64 rng(7);
+  for (const Row& row : rows) {
+    INFO(row.formula);
+    const Formula f = parse(row.formula);
+    const Buchi a = translate(f);
+    CHECK(a.num_states() == row.states);
+    std::vector<std::string> props;
+    for (Formula ap : f.aps()) props.push_back(ap.ap_name());
+    for (int i = 0; i < 200; ++i) {
+      const LassoWord w = tlmp::logic::random_lasso_word(rng, props, 3, 3);
+      INFO(tlmp::logic::to_string(w));
+      REQUIRE(accepts(a, w) == evaluate(f, w));
+    }
+  }
+}
+
 TEST_CASE("translate: and-F and and-GF have 2^n and n + 1 states") {
   for (int n = 1; n <= 8; ++n) {
     std::vector<Formula> f;

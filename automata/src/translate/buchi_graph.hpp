@@ -60,4 +60,11 @@ void add_joint_initial_state(BaGraph& ba, const Guards& guards);
 /// changed ba.
 bool reduce_by_simulation(BaGraph& ba, const Guards& guards);
 
+/// When every state on a cycle of ba is accepting (a safety language), replaces ba by the
+/// minimal deterministic automaton of its language (subset construction over the letters of
+/// `num_props` propositions respecting the groups, then Moore's refinement; safety.cpp) if that
+/// has fewer states. Skipped beyond 10 propositions or when the subset automaton grows past
+/// 4 n + 16 states. Returns whether it changed ba.
+bool minimize_safety(BaGraph& ba, std::size_t num_props, const Guards& guards);
+
 }  // namespace tlmp::automata::translate_detail

@@ -294,7 +294,10 @@ BaGraph buchi_of(const Gba& gba, const Prepared& p, const TranslateOptions& opti
   if (try_joint) {
     reduce(joint, p, options);
     // On a tie, one initial state (what a never claim needs).
-    if (joint.num_states() <= ba.num_states()) return joint;
+    if (joint.num_states() <= ba.num_states()) ba = std::move(joint);
+  }
+  if (options.simulation && minimize_safety(ba, p.propositions.size(), p.guards)) {
+    simplify_ba(ba, p.guards);
   }
   return ba;
 }
