@@ -137,6 +137,17 @@ class Simplifier {
 
   Formula nnf(Formula f) { return nnf_.positive(f); }
 
+  /// A sound, incomplete check that f ⇒ g (at every position of every word), memoised.
+  bool implies(Formula f, Formula g) {
+    if (f == g || g.is_tt() || f.is_ff()) return true;
+    if (f.is_tt() || g.is_ff()) return false;  // would need validity / unsatisfiability
+    auto key = std::make_pair(f.id(), g.id());
+    if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
+    bool result = implies_uncached(f, g);
+    implies_memo_.emplace(key, result);
+    return result;
+  }
+
  private:
   // ---- one bottom-up pass ----
 
@@ -180,8 +191,9 @@ class Simplifier {
   // F X g = X F g and G X g = X G g, rather than in: F and G then sit directly over their
   // operand, where F(g U h) = F h, G(g R h) = G h, F e = e and G u = u can see it, and the X's
   // of sibling operands meet at the top, where X f & X g = X(f & g) merges them.
-  static Formula simplify_finally(Formula f) {
+  Formula simplify_finally(Formula f) {
     if (f.is_eventual()) return f;                                         // F e = e
+    if (has_step_pair(f, false)) return Formula::tt();                     // F(c | X d), !c ⇒ d
     if (f.is(Op::Next)) return Formula::X(Formula::F(f.child(0)));         // F X g = X F g
     if (f.is(Op::Until)) return Formula::F(f.child(1));                    // F(g U h) = F h
     if (f.is(Op::StrongRelease)) {                                         // F(g M h) = F(g & h)
@@ -190,14 +202,28 @@ class Simplifier {
     return Formula::F(f);
   }
 
-  static Formula simplify_globally(Formula f) {
+  Formula simplify_globally(Formula f) {
     if (f.is_universal()) return f;                                        // G u = u
+    if (has_step_pair(f, true)) return Formula::ff();                      // G(c & X d), d ⇒ !c
     if (f.is(Op::Next)) return Formula::X(Formula::G(f.child(0)));         // G X g = X G g
     if (f.is(Op::Release)) return Formula::G(f.child(1));                  // G(g R h) = G h
     if (f.is(Op::WeakUntil)) {                                             // G(g W h) = G(g | h)
       return Formula::G(Formula::Or({f.child(0), f.child(1)}));
     }
     return Formula::G(f);
+  }
+
+  /// F(c | X d) is valid when !c ⇒ d: if c never holds, then !c, hence d, holds at position 1.
+  /// Dually G(c & X d) is unsatisfiable when d ⇒ !c (G(!p & X p)). `conjunction` picks G.
+  bool has_step_pair(Formula f, bool conjunction) {
+    if (!f.is(conjunction ? Op::And : Op::Or)) return false;
+    for (Formula c : f.children()) {
+      for (Formula x : f.children()) {
+        if (!x.is(Op::Next) || x == c) continue;
+        if (conjunction ? implies(x.child(0), negation(c)) : implies(negation(c), x.child(0))) return true;
+      }
+    }
+    return false;
   }
 
   // ---- binary temporal operators ----
@@ -210,10 +236,25 @@ class Simplifier {
     return std::nullopt;
   }
 
+  /// f U (h | G f) = f W h: where G f releases the U, f has held all along (f U G f = G f);
+  /// dually f R (h & F f) = f M h. `release` picks the dual.
+  static std::optional<Formula> weak_form(Formula f, Formula g, bool release) {
+    const Formula closing = release ? Formula::F(f) : Formula::G(f);
+    if (g == closing) return g;
+    if (!g.is(release ? Op::And : Op::Or)) return std::nullopt;
+    std::vector<Formula> rest;
+    for (Formula c : g.children()) {
+      if (c != closing) rest.push_back(c);
+    }
+    if (rest.size() == g.num_children()) return std::nullopt;
+    return release ? Formula::M(f, Formula::And(rest)) : Formula::W(f, Formula::Or(rest));
+  }
+
   Formula simplify_until(Formula f, Formula g) {
     if (g.is_eventual()) return g;                                  // f U e = e: f U e ⇒ F e = e
     if (implies(f, g)) return g;                                    // f U g = g
     if (implies(negation(f), g)) return Formula::F(g);              // G(f | g) makes U = F
+    if (auto w = weak_form(f, g, false)) return *w;                 // f U (h | G f) = f W h
     if (g.is(Op::Until) && g.child(0) == f) return g;               // f U (f U h) = f U h
     if (f.is(Op::Until) && f.child(1) == g) return f;               // (h U g) U g = h U g
     if (auto x = pull_next(Op::Until, f, g)) return *x;
@@ -224,6 +265,7 @@ class Simplifier {
     if (g.is_universal()) return g;                                 // f R u = u: u = G u ⇒ f R u
     if (implies(g, f)) return g;                                    // f R g = g
     if (implies(f, negation(g))) return Formula::G(g);              // f & g never: R = G
+    if (auto m = weak_form(f, g, true)) return *m;                  // f R (h & F f) = f M h
     if (g.is(Op::Release) && g.child(0) == f) return g;             // f R (f R h) = f R h
     if (f.is(Op::Release) && f.child(1) == g) return f;             // (h R g) R g = h R g
     if (auto x = pull_next(Op::Release, f, g)) return *x;
@@ -441,12 +483,103 @@ class Simplifier {
     return false;
   }
 
+  /// The weak forms of | and their duals of &: (a U b) | G a = a W b, which is W's definition,
+  /// and F(c & e) | G !c = !c W (c & e) for eventual operands e (the first c after which c & e
+  /// holds also satisfies e, because e ≡ F e, so F(c & e) = !c U (c & e)); dually
+  /// (a R b) & F a = a M b and G(!c | u) & F c = c M (!c | u) for universal u. A G a that found
+  /// a partner is dropped (it is part of every W made from it). Each rewrite shrinks the tree.
+  std::vector<Formula> weaken(std::vector<Formula> ops, bool conjunction) {
+    const Op always = conjunction ? Op::Finally : Op::Globally;
+    const Op strong = conjunction ? Op::Release : Op::Until;
+    const Op eventually = conjunction ? Op::Globally : Op::Finally;
+    const Op inner = conjunction ? Op::Or : Op::And;
+    auto weak = [&](Formula a, Formula b) { return conjunction ? Formula::M(a, b) : Formula::W(a, b); };
+    std::vector<bool> drop(ops.size(), false);
+    bool changed = false;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (!ops[i].is(always)) continue;
+      const Formula a = ops[i].child(0);
+      for (std::size_t j = 0; j < ops.size(); ++j) {
+        if (j == i || drop[j]) continue;
+        const Formula o = ops[j];
+        if (o.is(strong) && o.child(0) == a) {
+          ops[j] = weak(a, o.child(1));
+        } else if (o.is(eventually) && o.child(0).is(inner) && closes_under(o.child(0), a, conjunction)) {
+          ops[j] = weak(a, o.child(0));
+        } else {
+          continue;
+        }
+        drop[i] = changed = true;
+      }
+    }
+    if (!conjunction) changed = guarded_wait(ops, drop) || changed;
+    if (!changed) return ops;
+    std::vector<Formula> kept;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (!drop[i]) kept.push_back(ops[i]);
+    }
+    return kept;
+  }
+
+  /// G !b | ((x | (!b U d)) U b) = (x | (!b W d)) W b for a boolean d: before the first b the
+  /// two inner forms agree (a G !b there would contradict that b), and if b never comes,
+  /// G !b makes !b W d, hence the whole W, hold; G !b implies the W, so it goes. ("If b ever
+  /// holds, then until it …", the response-chain patterns.) Marks the G !b in `drop`.
+  bool guarded_wait(std::vector<Formula>& ops, std::vector<bool>& drop) {
+    bool changed = false;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (drop[i] || !ops[i].is(Op::Globally)) continue;
+      const Formula not_b = ops[i].child(0);
+      for (std::size_t j = 0; j < ops.size(); ++j) {
+        const Formula o = ops[j];
+        if (j == i || drop[j] || !o.is(Op::Until) || negation(o.child(1)) != not_b) continue;
+        auto weakened = [&](Formula c) -> std::optional<Formula> {
+          if (c.is(Op::Until) && c.child(0) == not_b && c.child(1).is_boolean()) {
+            return Formula::W(c.child(0), c.child(1));
+          }
+          return std::nullopt;
+        };
+        const Formula a = o.child(0);
+        std::optional<Formula> a_weak = weakened(a);
+        if (!a_weak && a.is(Op::Or)) {
+          std::vector<Formula> disjuncts;
+          bool any = false;
+          for (Formula c : a.children()) {
+            const std::optional<Formula> w = weakened(c);
+            any = any || w.has_value();
+            disjuncts.push_back(w.value_or(c));
+          }
+          if (any) a_weak = Formula::Or(disjuncts);
+        }
+        if (!a_weak) continue;
+        ops[j] = Formula::W(*a_weak, o.child(1));
+        drop[i] = changed = true;
+        break;
+      }
+    }
+    return changed;
+  }
+
+  /// For |: x = c & e1 & … with !c = a and every other operand eventual; for &: x = c | u1 | …
+  /// with !c = a and every other operand universal.
+  bool closes_under(Formula x, Formula a, bool conjunction) {
+    bool found = false;
+    for (Formula c : x.children()) {
+      if (!found && negation(c) == a) {
+        found = true;
+      } else if (!(conjunction ? c.is_universal() : c.is_eventual())) {
+        return false;
+      }
+    }
+    return found;
+  }
+
   Formula simplify_and(std::vector<Formula> c) {
     Formula built = Formula::And(std::move(c));  // flattening, constants, sorting
     if (!built.is(Op::And)) return built;
     std::vector<Formula> ops(built.children().begin(), built.children().end());
     if (has_complementary_pair(ops, true)) return Formula::ff();
-    return Formula::And(merge_conjuncts(drop_redundant(std::move(ops), true)));
+    return Formula::And(merge_conjuncts(weaken(drop_redundant(std::move(ops), true), true)));
   }
 
   Formula simplify_or(std::vector<Formula> c) {
@@ -454,23 +587,12 @@ class Simplifier {
     if (!built.is(Op::Or)) return built;
     std::vector<Formula> ops(built.children().begin(), built.children().end());
     if (has_complementary_pair(ops, false)) return Formula::tt();
-    return Formula::Or(merge_disjuncts(drop_redundant(std::move(ops), false)));
+    return Formula::Or(merge_disjuncts(weaken(drop_redundant(std::move(ops), false), false)));
   }
 
   // ---- syntactic implication ----
 
   Formula negation(Formula f) { return nnf_.negative(f); }
-
-  /// A sound, incomplete check that f ⇒ g (at every position of every word), memoised.
-  bool implies(Formula f, Formula g) {
-    if (f == g || g.is_tt() || f.is_ff()) return true;
-    if (f.is_tt() || g.is_ff()) return false;  // would need validity / unsatisfiability
-    auto key = std::make_pair(f.id(), g.id());
-    if (auto it = implies_memo_.find(key); it != implies_memo_.end()) return it->second;
-    bool result = implies_uncached(f, g);
-    implies_memo_.emplace(key, result);
-    return result;
-  }
 
   bool implies_all(Formula f, std::span<const Formula> gs) {
     for (Formula g : gs) {
@@ -518,6 +640,7 @@ class Simplifier {
       case Op::Until: {  // b ⇒ a U b; U is monotonic in both operands
         Formula a = g.child(0), b = g.child(1);
         if (implies(f, b)) return true;
+        if (shifted_until_implies(f, a, b)) return true;
         return f.is(Op::Until) && implies(f.child(0), a) && implies(f.child(1), b);
       }
       case Op::WeakUntil: {  // b ⇒ a W b; G a ⇒ a W b; c U d ⇒ c W d; W is monotonic
@@ -541,6 +664,14 @@ class Simplifier {
       default:
         return false;
     }
+  }
+
+  /// X(c U d) ⇒ (X e) U b when c ⇒ e, d ⇒ e and d ⇒ b: if d holds first at j ≥ 1 (after c
+  /// from 1), then b holds at j and e at 1 … j, which is X e at 0 … j − 1.
+  bool shifted_until_implies(Formula f, Formula a, Formula b) {
+    if (!f.is(Op::Next) || !f.child(0).is(Op::Until) || !a.is(Op::Next)) return false;
+    const Formula c = f.child(0).child(0), d = f.child(0).child(1), e = a.child(0);
+    return implies(d, b) && implies(d, e) && implies(c, e);
   }
 
   /// Rules decided by the shape of the hypothesis f.
@@ -580,5 +711,7 @@ Formula simplify(Formula f, const SimplifyOptions& options) {
   Simplifier simplifier;
   return simplifier.run(options.nnf ? simplifier.nnf(f) : f);
 }
+
+bool implies(Formula f, Formula g) { return Simplifier().implies(f, g); }
 
 }  // namespace tlmp::logic
