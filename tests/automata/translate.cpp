@@ -289,6 +289,41 @@ TEST_CASE("translate: exact sizes of small automata") {
   }
 }
 
+TEST_CASE("translate: benchmark formulas where the reductions reach Spot's sizes") {
+  // Spot 2.12.1's sizes (experiments/benchmarks/ltl/reference-sizes.tsv), each reached by one
+  // reduction; the language is checked against the oracle on random words.
+  struct Row {
+    const char* formula;
+    std::size_t states;
+  };
+  const std::vector<Row> rows = {
+      {"(p0 U p1) | G p0", 2},                    // hkrss 50: (f U g) | G f = f W g
+      {"G !p1 | F(p1 & F p0)", 3},                // dac 8: F(c & e) | G !c = !c W (c & e)
+      {"F p2 -> (p0 -> (!p2 U (p3 & !p2))) U p2", 3},  // dac 27: G !b | (.. !b U d ..) U b
+      {"G(p1 -> (p3 & X(!p2 U p4) -> X(!p2 U (p4 & F p0))) U (p2 | G(p3 & X(!p2 U p4) -> "
+       "X(!p2 U (p4 & F p0)))))",
+       9},                                        // dac 45: f U (g | G f) = f W g
+      {"(X p0 U p1) | !X(p0 U (p0 & p1))", 1},    // sb 12: valid by X(c U d) => X e U b
+      {"!((G(p1 | F G p0) & G(p2 | F G !p0)) | G p1 | G p2)", 4},  // sb 24: absorption
+      {"G((p0 & p1 & !p2 & X p2) -> X(p3 | X(!p1 | p3)))", 3},     // hkrss 29: safety minimised
+      {"(F p1 | G p2) & (F p2 | G p3) & (F p3 | G p4) & (F p4 | G p5)", 41},  // gh-q 4 (Spot 42)
+  };
+  std::mt19937_64 rng(7);
+  for (const Row& row : rows) {
+    INFO(row.formula);
+    const Formula f = parse(row.formula);
+    const Buchi a = translate(f);
+    CHECK(a.num_states() == row.states);
+    std::vector<std::string> props;
+    for (Formula ap : f.aps()) props.push_back(ap.ap_name());
+    for (int i = 0; i < 200; ++i) {
+      const LassoWord w = tlmp::logic::random_lasso_word(rng, props, 3, 3);
+      INFO(tlmp::logic::to_string(w));
+      REQUIRE(accepts(a, w) == evaluate(f, w));
+    }
+  }
+}
+
 TEST_CASE("translate: and-F and and-GF have 2^n and n + 1 states") {
   for (int n = 1; n <= 8; ++n) {
     std::vector<Formula> f;
@@ -499,6 +534,47 @@ TEST_CASE("translate agrees with evaluate on recurrence and prefix-independent s
         Formula::F(Formula::And({g, v})),
         Formula::G(Formula::And({Formula::Or({g, v}), Formula::Or({f, u})})),
         Formula::And({Formula::F(Formula::And({g, u})), Formula::G(Formula::Or({h, v}))}),
+        // F(x | y) = F x | F y to pull u and v out, then F g & F h absorb their twins
+        Formula::And({Formula::F(g), Formula::F(h),
+                      Formula::F(Formula::Or({Formula::And({g, u}), Formula::And({h, v})}))}),
+        Formula::And({Formula::F(g), Formula::F(Formula::Or({Formula::And({g, v}),
+                                                             Formula::And({f, Formula::F(Formula::G(Formula::Not(h)))})}))}),
+    };
+    const Formula shaped = shapes[*rc::gen::inRange<std::size_t>(0, shapes.size())];
+    const Buchi a = translate(shaped);
+    for (const LassoWord& w : words(d)) {
+      RC_LOG() << "seed " << d.seed << ": f = " << shaped << ", w = " << tlmp::logic::to_string(w)
+               << "\n";
+      RC_ASSERT(accepts(a, w) == evaluate(shaped, w));
+    }
+  });
+}
+
+TEST_CASE("translate agrees with evaluate on chains of F and G and on the weak forms",
+          "[property]") {
+  // Initial configurations whose states imply each other (G g & F g) and configurations whose
+  // language another contains ((F f | G g) & (F g | G h) & …), and the simplifier's weak forms
+  // (f U g) | G f = f W g and F(f & F g) | G !f = !f W (f & F g), around random f, g, h.
+  check_property("gh-q chains and weak forms around random formulas", kCases, [] {
+    Draw d = draw(some_weights());
+    std::mt19937_64 rng(d.seed ^ 0x9e3779b9);
+    const Formula g =
+        tlmp::logic::random_formula(rng, d.props, 1 + rng() % 6, OperatorWeights::ltl());
+    const Formula h =
+        tlmp::logic::random_formula(rng, d.props, 1 + rng() % 6, OperatorWeights::ltl());
+    const Formula f = d.formula;
+    auto link = [](Formula a, Formula b) { return Formula::Or({Formula::F(a), Formula::G(b)}); };
+    const std::vector<Formula> shapes = {
+        Formula::And({link(f, g), link(g, h), link(h, f)}),
+        Formula::And({link(f, g), link(g, h), Formula::G(Formula::F(f))}),
+        Formula::And({Formula::Or({Formula::G(Formula::F(f)), Formula::F(Formula::G(g))}),
+                      Formula::Or({Formula::G(Formula::F(g)), Formula::F(Formula::G(h))})}),
+        Formula::And({Formula::Or({Formula::U(f, g), Formula::G(h)}), link(h, g)}),
+        Formula::Or({Formula::U(f, g), Formula::G(f)}),
+        Formula::Or({Formula::F(Formula::And({f, Formula::F(g)})), Formula::G(Formula::Not(f))}),
+        Formula::G(Formula::Or({h, Formula::F(Formula::And({f, Formula::F(g)})),
+                                Formula::G(Formula::Not(f))})),
+        Formula::And({Formula::R(f, g), Formula::F(f), link(g, h)}),
     };
     const Formula shaped = shapes[*rc::gen::inRange<std::size_t>(0, shapes.size())];
     const Buchi a = translate(shaped);
