@@ -44,6 +44,7 @@ struct PlanArgs {
   std::size_t max_product_states = au::ProductOptions{}.max_states;
   std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
   unsigned threads = 0;
+  bool optimal = false;
   pl::MeshOverrides mesh;
   std::string svg;
   bool json = false;
@@ -228,6 +229,7 @@ int run_plan(const PlanArgs& args) {
   options.plan.product.max_states = args.max_product_states;
   options.plan.max_cycle_work = args.max_cycle_work;
   options.plan.threads = args.threads;
+  options.plan.optimal = args.optimal;
   options.start = start_option(args.from);
   const pl::Task task = make_task(load_scene(args.world, args.mesh), phi, options);
   const pl::Plan& plan = task.plan();
@@ -269,7 +271,7 @@ void register_plan_command(CLI::App& app, int& status) {
                       "stop with an error beyond this many reachable product states")
       ->check(at_least_one())
       ->capture_default_str();
-  add_cycle_search_options(*command, args->max_cycle_work, args->threads);
+  add_cycle_search_options(*command, args->max_cycle_work, args->threads, args->optimal);
   add_mesh_options(*command, args->mesh);
   command->add_option("--svg", args->svg, "draw the world, its triangles and the planned path to FILE");
   command->add_flag("--json", args->json,

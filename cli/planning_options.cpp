@@ -50,7 +50,12 @@ UsageError search_limit_error(const automata::SearchLimit& e) {
   return UsageError(std::string(e.what()) + " (option --max-cycle-work N)");
 }
 
-void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads) {
+void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads,
+                              bool& optimal) {
+  command.add_flag("--optimal", optimal,
+                   "search every accepting cycle exactly: the optimal plan, at a cost that grows "
+                   "with the square of the product for recurrence tasks (default: a few "
+                   "cycles, the plan optimal when lower bounds prove it)");
   command.add_option("--max-cycle-work", max_cycle_work,
                      "stop with an error beyond this many edge relaxations in the searches for "
                      "the accepting cycles (recurrence tasks: one search per accepting product "

@@ -27,8 +27,10 @@ std::string point_text(const abstraction::Point& x);
 /// "hops" or "length", else UsageError naming --cost.
 planning::CostModel cost_model(const std::string& name);
 
-/// --max-cycle-work N and --threads N: planning::PlanOptions::max_cycle_work and ::threads.
-void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads);
+/// --max-cycle-work N, --threads N and --optimal: planning::PlanOptions::max_cycle_work,
+/// ::threads and ::optimal.
+void add_cycle_search_options(CLI::App& command, std::size_t& max_cycle_work, unsigned& threads,
+                              bool& optimal);
 
 /// --max-area, --max-edge and --min-angle: planning::MeshOverrides of the world's mesh field.
 void add_mesh_options(CLI::App& command, planning::MeshOverrides& mesh);

@@ -57,6 +57,7 @@ struct SimulateArgs {
   std::string max_replans;
   std::size_t max_cycle_work = au::SearchOptions{}.max_cycle_work;
   unsigned threads = 0;
+  bool optimal = false;
   pl::MeshOverrides mesh;
   std::string svg;
   std::string out;
@@ -80,6 +81,7 @@ Settings settings_of(const SimulateArgs& args) {
   s.plan.cost = cost_model(args.cost);
   s.plan.max_cycle_work = args.max_cycle_work;
   s.plan.threads = args.threads;
+  s.plan.optimal = args.optimal;
   s.adversary.teleports = whole_number("--teleports", args.teleports, 0, kMaxTeleports);
   s.adversary.seed = args.seed;
   s.execution.laps = whole_number("--laps", args.laps, 1, 1'000'000);
@@ -272,7 +274,7 @@ void register_simulate_command(CLI::App& app, int& status) {
       ->capture_default_str();
   command->add_option("--max-replans", args->max_replans,
                       "stop (not accepted) after this many replans (default 10000)");
-  add_cycle_search_options(*command, args->max_cycle_work, args->threads);
+  add_cycle_search_options(*command, args->max_cycle_work, args->threads, args->optimal);
   add_mesh_options(*command, args->mesh);
   command->add_option("--svg", args->svg,
                       "draw the world, its triangles and the trajectory to FILE, divergences circled");

@@ -39,6 +39,7 @@ au::SearchOptions search_options(const PlanOptions& options) {
   search.beta = options.beta;
   search.max_cycle_work = options.max_cycle_work;
   search.threads = options.threads;
+  search.optimal = options.optimal;
   return search;
 }
 

@@ -236,6 +236,7 @@ Instance random_instance() {
   const double betas[] = {0, 0.5, 1, 2};
   x.options.beta = x.kind == CostKind::Real && uniform(0, 2) == 0 ? uniform(0, 3000) / 1000.0
                                                                   : betas[uniform(0, 4)];
+  x.options.optimal = true;  // the oracle's optimum everywhere; the default mode has its own test
   return x;
 }
 
@@ -649,6 +650,52 @@ TEST_CASE("policy and best lassos match the brute-force optimum on random produc
   CHECK(cycle_plans > 10);
 }
 
+TEST_CASE("the default search: accepting lassos, never below the optimum, the guarantee kept",
+          "[product_search]") {
+  // Without SearchOptions::optimal only some goals get their cycles. From every state from
+  // which an accepting run exists the policy still leads to one (the feedback guarantee), every
+  // lasso is an accepting lasso of A whose cost is the policy's value and at least the
+  // brute-force optimum, and the plan from the initial states is the optimum whenever the
+  // policy says it is proven.
+  int plans = 0;
+  int above = 0;
+  int proven = 0;
+  check_property("default mode against the brute-force oracle", 400, [&] {
+    Instance x = random_instance();
+    x.options.optimal = false;
+    const std::size_t candidates[] = {0, 1, 32};
+    x.options.candidate_cycles = candidates[uniform(0, 3)];
+    const Oracle o = brute_force(x);
+    const Policy policy = feedback_policy(x.a, x.d, x.sccs, x.options);
+    const std::vector<bool> reach = can_reach_goal(x, o);
+    const auto n = static_cast<std::uint32_t>(x.a.num_states());
+    for (std::uint32_t p = 0; p < n; ++p) {
+      RC_ASSERT(policy.can_accept(id(p)) == reach[p]);
+      if (!reach[p]) continue;
+      check_policy_run(x, policy, p);
+      RC_ASSERT(policy.cost[p] >= o.cost[p] - 1e-9 * std::max(1.0, o.cost[p]));
+      const auto lasso = best_lasso(x.a, x.d, policy, x.options, id(p));
+      RC_ASSERT(lasso.has_value());
+      check_lasso(x, o, *lasso, policy.cost[p], id(p));
+    }
+    double best = kInf;
+    for (const ProductStateId p : x.a.initial) best = std::min(best, o.cost[p.index()]);
+    const auto lasso = best_lasso(x.a, x.d, policy, x.options);
+    RC_ASSERT(lasso.has_value() == (best != kInf));
+    if (!lasso) return;
+    ++plans;
+    RC_ASSERT(lasso->cost >= best - 1e-9 * std::max(1.0, best));
+    if (policy.optimal_from_initial) {
+      ++proven;
+      RC_ASSERT(near(lasso->cost, best));
+    }
+    if (!near(lasso->cost, best)) ++above;
+  });
+  CHECK(plans > 100);
+  CHECK(proven > 50);
+  CHECK(above > 0);  // the cheap mode is not exact by accident
+}
+
 TEST_CASE("the breadth-first pass of unit costs equals the bucket-queue pass",
           "[product_search]") {
   // With D's edge costs left implicit (unit) and integral goal values the backward pass runs
@@ -911,6 +958,7 @@ TEST_CASE("the cycle searches stop at max_cycle_work", "[product_search]") {
   for (std::uint32_t p = 0; p < n; ++p) out[p] = {(p + 1) % n};
   Plain x = plain(out, std::vector<bool>(n, true), std::vector<bool>(n, false), {0});
   SearchOptions options;
+  options.optimal = true;  // every goal's search
   options.max_cycle_work = 1000;
   try {
     (void)feedback_policy(x.a, x.d, x.sccs, options);
@@ -1115,6 +1163,7 @@ TEST_CASE("the policy is the same on any number of threads", "[product_search]")
     const Sccs sccs = tlmp::automata::strongly_connected_components(a.graph);
     SearchOptions options;
     options.beta = static_cast<double>(uniform(0, 3));
+    options.optimal = uniform(0, 2) == 0;
     options.threads = 1;
     const Policy one = feedback_policy(a, d, sccs, options);
     for (const unsigned threads : {2u, 3u, 8u}) {
@@ -1147,6 +1196,7 @@ TEST_CASE("the cycle searches' work limit does not depend on the threads", "[pro
   for (const unsigned threads : {1u, 2u, 4u}) {
     CAPTURE(threads);
     SearchOptions options;
+    options.optimal = true;  // every goal's search
     options.threads = threads;
     options.max_cycle_work = n * n - 1;
     CHECK_THROWS_AS(feedback_policy(x.a, x.d, x.sccs, options), SearchLimit);

@@ -35,8 +35,13 @@ unsigned cycle_search_threads(const Product& a, std::size_t searches, const Sear
 
 std::vector<GoalBound> goal_bounds(const Product& a, const Sccs& sccs,
                                    const CsrGraph& predecessors, const EdgeCosts& costs,
-                                   const std::vector<std::uint32_t>& cycle_goals) {
+                                   const std::vector<std::uint32_t>& cycle_goals,
+                                   std::vector<std::uint32_t>* nearest) {
   std::vector<GoalBound> bounds(a.num_states());
+  if (nearest != nullptr) {
+    nearest->assign(a.num_states(), kNone);
+    for (std::uint32_t g : cycle_goals) (*nearest)[g] = g;
+  }
   for (std::uint32_t p = 0; p < a.num_states(); ++p) bounds[p] = {kInfinity, sccs.component[p]};
   if (costs.unit()) {
     std::vector<std::uint32_t> queue;
@@ -50,6 +55,7 @@ std::vector<GoalBound> goal_bounds(const Product& a, const Sccs& sccs,
       for (std::uint32_t v : predecessors.successors(u)) {
         if (bounds[v].distance == kInfinity) {
           bounds[v].distance = bounds[u].distance + 1;
+          if (nearest != nullptr) (*nearest)[v] = (*nearest)[u];
           queue.push_back(v);
         }
       }
@@ -70,6 +76,7 @@ std::vector<GoalBound> goal_bounds(const Product& a, const Sccs& sccs,
       const double nd = d + costs.edge(v, u);  // v may be a Start state: costs.edge prices it
       if (nd < bounds[v].distance) {
         bounds[v].distance = nd;
+        if (nearest != nullptr) (*nearest)[v] = (*nearest)[u];
         heap.emplace(nd, v);
       }
     }
@@ -80,8 +87,7 @@ std::vector<GoalBound> goal_bounds(const Product& a, const Sccs& sccs,
 void find_goal_cycles(const Product& a, const Sccs& sccs, const EdgeCosts& costs,
                       const std::vector<GoalBound>& bounds,
                       const std::vector<std::uint32_t>& cycle_goals, const SearchOptions& options,
-                      Policy& policy) {
-  WorkBudget budget(options.max_cycle_work);
+                      WorkBudget& budget, Policy& policy) {
   std::atomic<std::size_t> next_goal{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -111,6 +117,5 @@ void find_goal_cycles(const Product& a, const Sccs& sccs, const EdgeCosts& costs
     worker();
   }  // the helpers join here
   if (error) std::rethrow_exception(error);
-  policy.cycle_work = budget.spent();
 }
 }  // namespace tlmp::automata::search_detail

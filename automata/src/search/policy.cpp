@@ -9,6 +9,7 @@
 #include "cycle_search.hpp"
 #include "edge_costs.hpp"
 #include "goal_distances.hpp"
+#include "goal_selection.hpp"
 
 namespace tlmp::automata {
 
@@ -40,8 +41,19 @@ Policy policy_of(const Product& a, const LetteredSystem& d, const Sccs* sccs,
     }
   }
   if (!cycle_goals.empty()) {
-    const std::vector<GoalBound> bounds = goal_bounds(a, *sccs, predecessors.get(), costs, cycle_goals);
-    find_goal_cycles(a, *sccs, costs, bounds, cycle_goals, options, policy);
+    WorkBudget budget(options.max_cycle_work);
+    if (options.optimal) {
+      const std::vector<GoalBound> bounds =
+          goal_bounds(a, *sccs, predecessors.get(), costs, cycle_goals);
+      find_goal_cycles(a, *sccs, costs, bounds, cycle_goals, options, budget, policy);
+    } else {
+      std::vector<std::uint32_t> nearest;
+      const std::vector<GoalBound> bounds =
+          goal_bounds(a, *sccs, predecessors.get(), costs, cycle_goals, &nearest);
+      find_selected_goal_cycles(a, *sccs, costs, bounds, nearest, cycle_goals, options, budget,
+                                policy);
+    }
+    policy.cycle_work = budget.spent();
   }
   distances_to_goals(a, d, costs, predecessors, policy);
   return policy;

@@ -37,6 +37,18 @@ struct SearchOptions {
   /// thread holds 12 bytes of scratch per product state. The policy is the same on any number
   /// of threads.
   unsigned threads = 0;
+  /// Whether every accepting state on a cycle gets its exact shortest cycle (one search each:
+  /// the work grows with the square of the product). When false (the default) only a few do:
+  /// one goal per loop of the "nearest next accepting state" rule (found by one backward pass,
+  /// so that every state from which acceptance is possible still reaches a goal with a value),
+  /// then the goals whose lower bound (distance from the initial states + β × distance to the
+  /// nearest next accepting state) is below the best lasso found, cheapest bound first, at most
+  /// `candidate_cycles` of them. The lasso from the initial states is then optimal whenever the
+  /// bounds close (Policy::optimal_from_initial), and the values elsewhere are costs of lassos
+  /// that exist: upper bounds on the optimum.
+  bool optimal = false;
+  /// When not `optimal`: the most candidate goals searched beyond the loops' goals.
+  std::size_t candidate_cycles = 32;
 };
 
 /// Thrown when the cycle searches exceed SearchOptions::max_cycle_work.
@@ -76,6 +88,10 @@ struct Policy {
   /// SearchOptions::max_cycle_work): a machine-independent measure of their effort, the same
   /// on any number of threads; 0 when there are no cycle goals.
   std::size_t cycle_work = 0;
+  /// Whether cost at the initial states is proven to be the optimum (always so with
+  /// SearchOptions::optimal, or when no goal lies on a cycle; otherwise when the lower bounds of
+  /// the goals not searched reach the best lasso found).
+  bool optimal_from_initial = true;
 
   /// Whether an accepting lasso starts at p (Remark 1's violation check is its negation).
   bool can_accept(ProductStateId p) const {
@@ -87,9 +103,8 @@ struct Policy {
 
 /// The policy: cycle costs of the goals (per accepting state, a shortest cycle back to it
 /// inside its SCC, found by A* with the distance to the nearest such state as the bound; on
-/// SearchOptions::threads threads), then
-/// one multi-source
-/// backward Dijkstra from the goals (breadth-first, level by level, for unit costs with
+/// SearchOptions::threads threads; for every such state with SearchOptions::optimal, else for
+/// the few its comment describes), then one multi-source backward Dijkstra from the goals (breadth-first, level by level, for unit costs with
 /// integral goal values: the hops model). Deterministic: ties are broken by the smaller state
 /// id.
 Policy feedback_policy(const Product& a, const LetteredSystem& d, const Sccs& sccs,

@@ -37,6 +37,10 @@ struct PlanOptions {
   /// Threads for the product search's cycle searches (automata::SearchOptions::threads; 0:
   /// the machine's when there is enough work). The plan is the same on any number.
   unsigned threads = 0;
+  /// Whether every accepting cycle is searched exactly (automata::SearchOptions::optimal):
+  /// the optimal lasso, at a cost that grows with the square of the product for recurrence
+  /// tasks; by default a few are, and the plan is optimal when the lower bounds prove it.
+  bool optimal = false;
 };
 
 /// One step of a plan: in `triangle`, the automaton in `buchi` after reading its label.
