@@ -67,9 +67,10 @@ using tlmp::bench::CsvFile;
 constexpr std::string_view kUsage = R"(usage: bench_plan [options]
   --quick            sizes up to 10^4 triangles only (CI smoke)
   --max-triangles N  sizes up to N triangles (nominal; default 1000000)
-  --tasks LIST       comma-separated subset of coverage,recurrence,sequencing,avoidance
+  --tasks LIST       comma-separated subset of coverage,recurrence,sequencing,avoidance,patrol
   --worlds LIST      comma-separated subset of grid,random
   --no-length        the hops cost model only
+  --length-up-to N   the length cost model on sizes up to N triangles (nominal; default 100000)
   --timeout S        seconds allowed per case (default 600)
   --csv FILE         also write one CSV row per case: world,size,triangles,task,cost,
                      buchi_states,product_states,product_edges,seconds_product,
@@ -79,6 +80,9 @@ constexpr std::string_view kUsage = R"(usage: bench_plan [options]
                      default 0: the machine's cores when there is enough work)
   --max-cycle-work N limit on their edge relaxations (SearchOptions::max_cycle_work;
                      default 2000000000)
+  --optimal          every accepting cycle searched exactly (SearchOptions::optimal)
+  --compare-optimal  also run every case with accepting cycles with --optimal and print the
+                     ratio of the plan costs (default / optimal) and of the cycle work
   --allocator A      thp (default): the cases run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
                      so that malloc backs large arrays with transparent huge pages;
                      default: glibc's default allocator (every run first-touches 4 KiB pages)
@@ -110,6 +114,7 @@ constexpr std::array kTasks = {
     Task{"recurrence", "G F a & G F b & G F c"},
     Task{"sequencing", "F(a & F(b & F(c & F d)))"},
     Task{"avoidance", "F a & F b & G !c"},
+    Task{"patrol", "G F a & G F b & G !c"},
 };
 
 enum class WorldKind { Grid, Random };
@@ -291,6 +296,7 @@ struct Measured {
   double cost = 0;
   std::size_t runs = 0;
   std::size_t cycle_work = 0;  ///< automata::Policy::cycle_work (the same in every run)
+  bool proven = true;  ///< automata::Policy::optimal_from_initial
   /// Set when the search stopped at a limit (automata::SearchLimit): the product figures and
   /// its time are measured, the search's are not.
   std::string search_limit;
@@ -350,6 +356,7 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
   const double search_s = seconds_since(search_start);
   if (first != nullptr) {
     first->cycle_work = policy->cycle_work;
+    first->proven = policy->optimal_from_initial;
     first->satisfiable = lasso.has_value();
     first->cost = lasso ? lasso->cost : std::numeric_limits<double>::infinity();
     first->lasso_ok = !lasso || au::is_accepting_product_lasso(a, *lasso);
@@ -404,6 +411,7 @@ Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::C
   options.cost = cost;
   options.threads = search.threads;
   options.max_cycle_work = search.max_cycle_work;
+  options.optimal = search.optimal;
   std::vector<double> planner_runs;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -425,7 +433,7 @@ std::string serialise(const Measured& m) {
   out << m.triangles << ' ' << m.buchi_states << ' ' << m.product_states << ' ' << m.product_edges << ' '
       << m.product_bytes << ' ' << m.system_s << ' ' << m.product_s << ' ' << m.search_s << ' ' << m.planner_s << ' '
       << m.satisfiable << ' ' << m.lasso_ok << ' ' << (m.satisfiable ? m.cost : -1.0) << ' ' << m.runs << ' '
-      << m.first_s << ' ' << m.cycle_work << ' ' << m.search_limit << '\n';
+      << m.first_s << ' ' << m.cycle_work << ' ' << m.proven << ' ' << m.search_limit << '\n';
   return out.str();
 }
 
@@ -433,15 +441,15 @@ std::optional<Measured> deserialise(const std::string& text) {
   std::istringstream in(text);
   Measured m;
   in >> m.triangles >> m.buchi_states >> m.product_states >> m.product_edges >> m.product_bytes >> m.system_s >>
-      m.product_s >> m.search_s >> m.planner_s >> m.satisfiable >> m.lasso_ok >> m.cost >> m.runs >> m.first_s >> m.cycle_work;
+      m.product_s >> m.search_s >> m.planner_s >> m.satisfiable >> m.lasso_ok >> m.cost >> m.runs >> m.first_s >> m.cycle_work >> m.proven;
   if (!in) return std::nullopt;
   std::getline(in >> std::ws, m.search_limit);
   return m;
 }
 
 int child_main(const std::vector<std::string>& args) {
-  // --child FD WORLD PARAMETER TASK COST TIMEOUT THREADS MAX_CYCLE_WORK
-  if (args.size() != 9) {
+  // --child FD WORLD PARAMETER TASK COST TIMEOUT THREADS MAX_CYCLE_WORK OPTIMAL
+  if (args.size() != 10) {
     std::fprintf(stderr, "bench_plan: bad --child arguments\n");
     return 2;
   }
@@ -456,6 +464,7 @@ int child_main(const std::vector<std::string>& args) {
     au::SearchOptions search;
     search.threads = static_cast<unsigned>(std::strtoul(args[7].c_str(), nullptr, 10));
     search.max_cycle_work = std::strtoull(args[8].c_str(), nullptr, 10);
+    search.optimal = args[9] == "1";
     const std::string line = serialise(measure(world, parameter, *task, cost, search));
     if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) return 1;
     return 0;
@@ -494,7 +503,7 @@ Outcome run_isolated(const WorldSize& size, const Task& task, pl::CostModel cost
                       work_text = std::to_string(search.max_cycle_work);
     const char* argv[] = {"bench_plan", "--child", fd_text.c_str(), world_name(size.world), parameter.c_str(),
                           task.name.data(), cost_name(cost), timeout_text.c_str(), threads_text.c_str(),
-                          work_text.c_str(), nullptr};
+                          work_text.c_str(), search.optimal ? "1" : "0", nullptr};
     if (huge_pages) {
       const char* tunables = std::getenv("GLIBC_TUNABLES");
       std::string value(kThpTunable);
@@ -534,10 +543,12 @@ struct Settings {
   std::vector<const Task*> tasks;
   std::vector<WorldKind> worlds{WorldKind::Grid, WorldKind::Random};
   bool length = true;
+  double length_up_to = kLengthUpTo;  ///< --length-up-to
   unsigned timeout = 600;
   std::optional<std::string> csv;
   bool huge_pages = true;  ///< --allocator thp
-  au::SearchOptions search;  ///< --threads, --max-cycle-work (the default β)
+  au::SearchOptions search;  ///< --threads, --max-cycle-work, --optimal (the default β)
+  bool compare_optimal = false;
 };
 
 std::vector<std::string> split(std::string_view list) {
@@ -588,6 +599,8 @@ Settings parse_settings(const std::vector<std::string>& args) {
       s.max_triangles = 1e4;
     } else if (flag == "--max-triangles") {
       s.max_triangles = parse_positive(flag, value());
+    } else if (flag == "--length-up-to") {
+      s.length_up_to = parse_positive(flag, value());
     } else if (flag == "--no-length") {
       s.length = false;
     } else if (flag == "--csv") {
@@ -598,6 +611,10 @@ Settings parse_settings(const std::vector<std::string>& args) {
       s.search.threads = static_cast<unsigned>(parse_count(flag, value(), 0, 1024));
     } else if (flag == "--max-cycle-work") {
       s.search.max_cycle_work = parse_count(flag, value(), 1, std::numeric_limits<std::size_t>::max());
+    } else if (flag == "--optimal") {
+      s.search.optimal = true;
+    } else if (flag == "--compare-optimal") {
+      s.compare_optimal = true;
     } else if (flag == "--allocator") {
       const std::string& name = value();
       if (name == "thp") s.huge_pages = true;
@@ -631,7 +648,8 @@ std::string search_label(const au::SearchOptions& search) {
                           ? "SearchOptions::threads = 0 (automatic; this machine has " +
                                 std::to_string(std::thread::hardware_concurrency()) + " hardware threads)"
                           : std::to_string(search.threads) + (search.threads == 1 ? " thread" : " threads");
-  return label + ", max_cycle_work " + std::to_string(search.max_cycle_work);
+  return label + ", max_cycle_work " + std::to_string(search.max_cycle_work) +
+         (search.optimal ? ", every accepting cycle searched (--optimal)" : "");
 }
 
 std::string world_label(const WorldSize& size) {
@@ -736,6 +754,58 @@ void write_csv_row(CsvFile& csv, const WorldSize& size, const Task& task, pl::Co
 
 using Key = std::tuple<WorldKind, std::size_t, std::string_view, pl::CostModel>;
 
+/// One case run in the default mode and with SearchOptions::optimal (--compare-optimal).
+struct Comparison {
+  const Task* task;
+  WorldSize size;
+  pl::CostModel cost;
+  Measured fast;
+  Outcome exact;
+};
+
+/// The default mode's plan cost against the optimum: per case the costs, their ratio, whether
+/// the default proved its plan optimal, and both cycle works and search times; then per task
+/// the median and the largest ratio over the cases where the exact search finished.
+void print_comparisons(const std::vector<Comparison>& comparisons) {
+  if (comparisons.empty()) return;
+  std::printf("\n### The default search against --optimal (every accepting cycle searched)\n\n");
+  std::printf("| task | world | cost | product states | default cost | optimal cost | ratio | proven | "
+              "default cycle work | optimal cycle work | default search ms | optimal search ms |\n");
+  std::printf("|---|---|---|--:|--:|--:|--:|---|--:|--:|--:|--:|\n");
+  std::map<std::string_view, std::vector<double>> ratios;
+  for (const Comparison& c : comparisons) {
+    const Measured& f = c.fast;
+    const int decimals = c.cost == pl::CostModel::Hops ? 0 : 2;
+    std::string optimal = "—", ratio = "—", work = "—", search = "—";
+    if (!c.exact.measured) {
+      optimal = c.exact.failure;
+    } else if (!c.exact.measured->search_limit.empty()) {
+      optimal = "search limit";
+      search = "> " + ms(c.exact.measured->search_s);
+    } else if (c.exact.measured->satisfiable && f.satisfiable) {
+      const Measured& e = *c.exact.measured;
+      optimal = fixed(e.cost, decimals);
+      const double r = e.cost > 0 ? f.cost / e.cost : 1.0;
+      ratio = fixed(r, 4);
+      work = std::to_string(e.cycle_work);
+      search = ms(e.search_s);
+      ratios[c.task->name].push_back(r);
+    }
+    std::printf("| %.*s | %s | %s | %zu | %s | %s | %s | %s | %zu | %s | %s | %s |\n",
+                static_cast<int>(c.task->name.size()), c.task->name.data(), world_label(c.size).c_str(),
+                cost_name(c.cost), f.product_states, fixed(f.cost, decimals).c_str(), optimal.c_str(),
+                ratio.c_str(), f.proven ? "yes" : "no", f.cycle_work, work.c_str(), ms(f.search_s).c_str(),
+                search.c_str());
+  }
+  std::printf("\n");
+  for (const auto& [task, r] : ratios) {
+    std::printf("- %.*s: default / optimal cost over %zu cases: median %.4f, largest %.4f.\n",
+                static_cast<int>(task.size()), task.data(), r.size(), median(r),
+                *std::max_element(r.begin(), r.end()));
+  }
+  std::fflush(stdout);
+}
+
 void print_summary(const std::map<Key, Outcome>& results) {
   const auto find = [&](WorldKind w, std::size_t parameter) -> const Measured* {
     const auto it = results.find({w, parameter, "coverage", pl::CostModel::Hops});
@@ -805,6 +875,7 @@ int main(int argc, char** argv) {
                                   : "glibc's default",
               search_label(settings.search).c_str());
   std::map<Key, Outcome> results;
+  std::vector<Comparison> comparisons;
   for (const Task* task : settings.tasks) {
     print_table_header(*task);
     for (const WorldKind world : settings.worlds) {
@@ -813,7 +884,7 @@ int main(int argc, char** argv) {
       for (const WorldSize& size : sizes) {
         if (size.nominal > settings.max_triangles) continue;
         for (const pl::CostModel cost : {pl::CostModel::Hops, pl::CostModel::Length}) {
-          if (cost == pl::CostModel::Length && (!settings.length || size.nominal > kLengthUpTo)) continue;
+          if (cost == pl::CostModel::Length && (!settings.length || size.nominal > settings.length_up_to)) continue;
           Outcome outcome = run_isolated(size, *task, cost, settings.timeout, settings.huge_pages, settings.search);
           print_row(size, cost, outcome);
           if (csv) {
@@ -824,6 +895,13 @@ int main(int argc, char** argv) {
               return 2;
             }
           }
+          if (settings.compare_optimal && !settings.search.optimal && outcome.measured &&
+              outcome.measured->search_limit.empty() && outcome.measured->cycle_work > 0) {
+            au::SearchOptions exact = settings.search;
+            exact.optimal = true;
+            comparisons.push_back({task, size, cost, *outcome.measured,
+                                   run_isolated(size, *task, cost, settings.timeout, settings.huge_pages, exact)});
+          }
           results.emplace(Key{world, size.parameter, task->name, cost}, std::move(outcome));
         }
       }
@@ -832,5 +910,6 @@ int main(int argc, char** argv) {
   if (std::find_if(settings.tasks.begin(), settings.tasks.end(), [](const Task* t) { return t->name == "coverage"; }) !=
       settings.tasks.end())
     print_summary(results);
+  print_comparisons(comparisons);
   return 0;
 }
