@@ -20,10 +20,26 @@ namespace {
 /// keeps the selection, and so the policy, independent of the number of threads.
 constexpr std::size_t kCandidateBatch = 8;
 
-/// Every state's cost from the best initial state (a prefix's cost, product_search.hpp's
-/// objective): breadth-first for unit costs with free Start edges, else Dijkstra.
-std::vector<double> distances_from_initial(const Product& a, const EdgeCosts& costs) {
-  std::vector<double> dist(a.num_states(), kInfinity);
+/// The cost from the best initial state (a prefix's cost, product_search.hpp's objective) of
+/// every state closer than the best lasso through a goal with a value, and that best lasso's
+/// cost: Dijkstra (breadth-first for unit costs with free Start edges) from the initial states,
+/// which takes each valued goal's lasso as it settles it and stops once no closer state is
+/// left: a goal further away than the best lasso cannot give a cheaper one. The states not
+/// reached keep +infinity.
+struct FromInitial {
+  std::vector<double> distance;
+  double best_lasso = kInfinity;
+};
+
+FromInitial distances_from_initial(const Product& a, const EdgeCosts& costs, const Policy& policy) {
+  FromInitial out;
+  std::vector<double>& dist = out.distance;
+  dist.assign(a.num_states(), kInfinity);
+  const auto settle = [&](std::uint32_t u) {
+    if (policy.own_cycle_cost[u] != kInfinity) {
+      out.best_lasso = std::min(out.best_lasso, dist[u] + policy.cost[u]);
+    }
+  };
   bool free_start = costs.unit();
   for (const ProductStateId p0 : a.initial) {
     dist[p0.index()] = 0;
@@ -34,21 +50,22 @@ std::vector<double> distances_from_initial(const Product& a, const EdgeCosts& co
     }
   }
   if (free_start) {
+    // Start states are queued first and their edges are free, so the queue stays in order of
+    // distance: breadth-first gives the exact values.
     std::vector<std::uint32_t> queue;
     queue.reserve(a.num_states());
     for (const ProductStateId p0 : a.initial) queue.push_back(p0.value());
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const std::uint32_t u = queue[head];
+      if (dist[u] >= out.best_lasso) break;
+      settle(u);
       for (std::uint32_t v : a.graph.successors(u)) {
         if (dist[v] != kInfinity) continue;
         dist[v] = dist[u] + (is_start(a, u) ? 0.0 : 1.0);
         queue.push_back(v);
       }
     }
-    // Start states lead with cost 0, so the first-reached order can be off by one level only
-    // where a Start state's successor is also reached from elsewhere: it is reached from Start
-    // first (Start states are queued first), so the values are exact.
-    return dist;
+    return out;
   }
   using Entry = std::pair<double, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
@@ -56,7 +73,9 @@ std::vector<double> distances_from_initial(const Product& a, const EdgeCosts& co
   while (!heap.empty()) {
     const auto [d, u] = heap.top();
     heap.pop();
+    if (d >= out.best_lasso) break;
     if (d > dist[u]) continue;
+    settle(u);
     for (std::uint32_t v : a.graph.successors(u)) {
       const double nd = d + costs.edge(u, v);
       if (nd < dist[v]) {
@@ -65,7 +84,7 @@ std::vector<double> distances_from_initial(const Product& a, const EdgeCosts& co
       }
     }
   }
-  return dist;
+  return out;
 }
 
 /// Per cycle goal: a lower bound on its cycle's cost — a cycle leaves g and must reach a cycle
@@ -134,11 +153,9 @@ void find_selected_goal_cycles(const Product& a, const Sccs& sccs, const EdgeCos
                    policy);
 
   // The best lasso from the initial states so far, over the goals with values.
-  const std::vector<double> from_initial = distances_from_initial(a, costs);
-  double best = kInfinity;
-  for (std::uint32_t p = 0; p < n; ++p) {
-    if (policy.own_cycle_cost[p] != kInfinity) best = std::min(best, from_initial[p] + policy.cost[p]);
-  }
+  const FromInitial initial = distances_from_initial(a, costs, policy);
+  const std::vector<double>& from_initial = initial.distance;
+  double best = initial.best_lasso;
   // The candidates, by lower bound on a lasso through them (then by id).
   std::vector<double> key(cycle_goals.size());
   for (std::uint32_t i = 0; i < cycle_goals.size(); ++i) {
