@@ -25,9 +25,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -310,41 +313,133 @@ FaceHandle largest_face(const std::vector<FaceHandle>& cell) {
                            [](FaceHandle a, FaceHandle b) { return face_area(a) < face_area(b); });
 }
 
-/// Exact test of the closed free space; nullopt when x is on one of its rings.
-std::optional<bool> free_space_contains_exactly(
-    const std::vector<std::vector<std::vector<CgalPoint>>>& pieces, const CgalPoint& x) {
-  bool inside = false;
-  for (const auto& rings : pieces) {
-    for (std::size_t r = 0; r < rings.size(); ++r) {
-      const auto side = CGAL::bounded_side_2(rings[r].begin(), rings[r].end(), x, Epick());
-      if (side == CGAL::ON_BOUNDARY) return std::nullopt;
-      // Ring 0 is the outer boundary (x must be inside), the others are holes (x must not be).
-      if ((r == 0) != (side == CGAL::ON_BOUNDED_SIDE)) break;
-      if (r + 1 == rings.size()) inside = true;
+/// The free space's rings for exact point tests, each piece's holes indexed by a uniform grid
+/// of their bounding boxes: a point strictly outside a ring's bounding box is strictly outside
+/// the ring, so only the holes whose boxes cover the point's cell are tested, in their order —
+/// the answers of testing every ring, at a cost independent of the number of holes.
+class FreeSpaceRings {
+ public:
+  explicit FreeSpaceRings(const Workspace& w) {
+    for (const PolygonWithHoles& piece : w.free_space) {
+      Piece& out = pieces_.emplace_back();
+      out.outer = ring_of(piece.outer);
+      for (const Polygon& hole : piece.holes) out.holes.push_back(ring_of(hole));
+      index(out);
     }
   }
-  return inside;
-}
+
+  /// Exact test of the closed free space; nullopt when x is on one of its rings.
+  std::optional<bool> contains(const CgalPoint& x) const {
+    bool inside = false;
+    for (const Piece& piece : pieces_) {
+      // Ring 0 is the outer boundary (x must be inside), the others are holes (x must not be).
+      const auto outer = side(piece.outer, x);
+      if (outer == CGAL::ON_BOUNDARY) return std::nullopt;
+      if (outer != CGAL::ON_BOUNDED_SIDE) continue;
+      bool in_hole = false;
+      for (const std::uint32_t h : piece.candidates(x)) {
+        const auto s = side(piece.holes[h], x);
+        if (s == CGAL::ON_BOUNDARY) return std::nullopt;
+        if (s == CGAL::ON_BOUNDED_SIDE) {
+          in_hole = true;
+          break;
+        }
+      }
+      if (!in_hole) inside = true;
+    }
+    return inside;
+  }
+
+ private:
+  struct Ring {
+    std::vector<CgalPoint> points;
+    double lo_x, lo_y, hi_x, hi_y;  ///< the bounding box
+  };
+  struct Piece {
+    Ring outer;
+    std::vector<Ring> holes;
+    double lo_x = 0, lo_y = 0, cell = 1;  ///< the grid over the outer ring's box
+    std::size_t nx = 0, ny = 0;
+    std::vector<std::uint32_t> first;  ///< CSR: the holes of cell (i, j) in increasing order
+    std::vector<std::uint32_t> hole_ids;
+
+    std::size_t column(double x) const {
+      const double c = std::floor((x - lo_x) / cell);
+      return c <= 0 ? 0 : std::min(static_cast<std::size_t>(c), nx - 1);
+    }
+    std::size_t row(double y) const {
+      const double c = std::floor((y - lo_y) / cell);
+      return c <= 0 ? 0 : std::min(static_cast<std::size_t>(c), ny - 1);
+    }
+    std::span<const std::uint32_t> candidates(const CgalPoint& x) const {
+      if (nx == 0) return {};
+      const std::size_t k = row(x.y()) * nx + column(x.x());
+      return {hole_ids.data() + first[k], hole_ids.data() + first[k + 1]};
+    }
+  };
+
+  static Ring ring_of(const Polygon& polygon) {
+    Ring ring{{}, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const Point& p : polygon) {
+      ring.points.push_back(to_cgal(p));
+      ring.lo_x = std::min(ring.lo_x, p.x());
+      ring.lo_y = std::min(ring.lo_y, p.y());
+      ring.hi_x = std::max(ring.hi_x, p.x());
+      ring.hi_y = std::max(ring.hi_y, p.y());
+    }
+    return ring;
+  }
+
+  static CGAL::Bounded_side side(const Ring& ring, const CgalPoint& x) {
+    if (x.x() < ring.lo_x || x.x() > ring.hi_x || x.y() < ring.lo_y || x.y() > ring.hi_y) {
+      return CGAL::ON_UNBOUNDED_SIDE;
+    }
+    return CGAL::bounded_side_2(ring.points.begin(), ring.points.end(), x, Epick());
+  }
+
+  /// About one hole per cell over the outer ring's box. The cell of a coordinate is monotone in
+  /// it (rounded subtraction and division are), so a point inside a hole's box lies in a cell
+  /// the box was entered in, and one outside the outer box is rejected before the grid.
+  static void index(Piece& piece) {
+    if (piece.holes.empty()) return;
+    const double width = std::max(piece.outer.hi_x - piece.outer.lo_x, 0.0);
+    const double height = std::max(piece.outer.hi_y - piece.outer.lo_y, 0.0);
+    const double area = std::max(width * height, std::numeric_limits<double>::min());
+    piece.cell = std::sqrt(area / static_cast<double>(piece.holes.size()));
+    if (!(piece.cell > 0) || !std::isfinite(piece.cell)) piece.cell = 1;
+    piece.lo_x = piece.outer.lo_x;
+    piece.lo_y = piece.outer.lo_y;
+    constexpr double kMaxSide = 1 << 12;
+    piece.nx = static_cast<std::size_t>(std::min(kMaxSide, std::floor(width / piece.cell) + 1));
+    piece.ny = static_cast<std::size_t>(std::min(kMaxSide, std::floor(height / piece.cell) + 1));
+    std::vector<std::uint32_t> count(piece.nx * piece.ny + 1, 0);
+    const auto for_cells = [&](const Ring& hole, auto&& f) {
+      for (std::size_t j = piece.row(hole.lo_y); j <= piece.row(hole.hi_y); ++j) {
+        for (std::size_t i = piece.column(hole.lo_x); i <= piece.column(hole.hi_x); ++i) f(j * piece.nx + i);
+      }
+    };
+    for (const Ring& hole : piece.holes) for_cells(hole, [&](std::size_t k) { ++count[k + 1]; });
+    for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+    piece.first = count;
+    piece.hole_ids.resize(count.back());
+    for (std::uint32_t h = 0; h < piece.holes.size(); ++h) {
+      for_cells(piece.holes[h], [&](std::size_t k) { piece.hole_ids[count[k]++] = h; });
+    }
+  }
+
+  std::vector<Piece> pieces_;
+};
 
 /// Marks the faces inside the free space: every cell lies wholly inside or outside (its rings
 /// are constraints), so one exact test of a representative face decides the cell. Cells whose
 /// every face centroid lies exactly on a ring (slivers of zero area) are left out.
 void mark_domain(Cdt& cdt, const Workspace& w) {
-  std::vector<std::vector<std::vector<CgalPoint>>> pieces;
-  for (const PolygonWithHoles& piece : w.free_space) {
-    auto& rings = pieces.emplace_back();
-    rings.emplace_back();
-    for (const Point& p : piece.outer) rings.back().push_back(to_cgal(p));
-    for (const Polygon& hole : piece.holes) {
-      rings.emplace_back();
-      for (const Point& p : hole) rings.back().push_back(to_cgal(p));
-    }
-  }
+  const FreeSpaceRings rings(w);
   for (FaceHandle f : cdt.all_face_handles()) f->set_in_domain(false);
   for (const auto& cell : find_cells(cdt, false)) {
     const bool in_domain =
-        decide_cell(cell, largest_face(cell),
-                    [&](const CgalPoint& x) { return free_space_contains_exactly(pieces, x); })
+        decide_cell(cell, largest_face(cell), [&](const CgalPoint& x) { return rings.contains(x); })
             .value_or(false);
     for (FaceHandle f : cell) f->set_in_domain(in_domain);
   }
