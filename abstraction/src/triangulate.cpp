@@ -241,11 +241,28 @@ double world_tolerance(const Workspace& w) {
 /// 845; overlapping rectangles crossing holes) Delaunay refinement then failed an assertion in
 /// CGAL, made a flat triangle or did not stop. The pieces go in edge by edge, in the order the
 /// rings were inserted before, so that worlds without crossings keep their triangulation.
+///
+/// Each point is located from the face of the last vertex inserted (consecutive pieces share a
+/// ring, so the walk is short) instead of from CGAL's default start, whose walk crosses the
+/// triangulation and made the insertion quadratic in the number of obstacles. A point inside a
+/// face or on a vertex has one location whatever the walk; on an edge or outside the hull the
+/// face found depends on the walk, so those few points are located the old way, and the
+/// triangulation is the one the default start gives.
+Cdt::Vertex_handle insert_near(Cdt& cdt, const CgalPoint& p, FaceHandle hint) {
+  Cdt::Locate_type type;
+  int index = 0;
+  const FaceHandle face = cdt.locate(p, type, index, hint);
+  if (type == Cdt::FACE || type == Cdt::VERTEX) return cdt.insert(p, type, face, index);
+  return cdt.insert(p);
+}
+
 void insert_constraints(Cdt& cdt, const Workspace& w) {
+  FaceHandle hint;
   for (const ConstraintSegment& s : constraint_segments(w)) {
-    const Cdt::Vertex_handle a = cdt.insert(to_cgal(s[0]));
-    const Cdt::Vertex_handle b = cdt.insert(to_cgal(s[1]));
+    const Cdt::Vertex_handle a = insert_near(cdt, to_cgal(s[0]), hint);
+    const Cdt::Vertex_handle b = insert_near(cdt, to_cgal(s[1]), a->face());
     cdt.insert_constraint(a, b);
+    hint = b->face();
   }
 }
 
