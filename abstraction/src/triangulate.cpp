@@ -242,27 +242,89 @@ double world_tolerance(const Workspace& w) {
 /// CGAL, made a flat triangle or did not stop. The pieces go in edge by edge, in the order the
 /// rings were inserted before, so that worlds without crossings keep their triangulation.
 ///
-/// Each point is located from the face of the last vertex inserted (consecutive pieces share a
-/// ring, so the walk is short) instead of from CGAL's default start, whose walk crosses the
-/// triangulation and made the insertion quadratic in the number of obstacles. A point inside a
-/// face or on a vertex has one location whatever the walk; on an edge or outside the hull the
-/// face found depends on the walk, so those few points are located the old way, and the
-/// triangulation is the one the default start gives.
-Cdt::Vertex_handle insert_near(Cdt& cdt, const CgalPoint& p, FaceHandle hint) {
+/// Each point is located from a vertex already inserted near it (the last one in its cell of
+/// a coarse grid, else in a neighbouring cell, else the last vertex) instead of from CGAL's
+/// default start, whose walk crosses the triangulation and made the insertion quadratic in the
+/// number of obstacles. A point inside a face or on a vertex has one location whatever the
+/// walk; on an edge or outside the hull the face found depends on the walk, so those few points
+/// are located the old way, and the triangulation is the one the default start gives.
+class NearbyVertices {
+ public:
+  NearbyVertices(const std::vector<ConstraintSegment>& segments) {
+    if (segments.empty()) return;
+    lo_ = hi_ = segments[0][0];
+    for (const ConstraintSegment& s : segments) {
+      for (const Point& p : s) {
+        lo_ = lo_.cwiseMin(p);
+        hi_ = hi_.cwiseMax(p);
+      }
+    }
+    const Point extent = hi_ - lo_;
+    side_ = std::sqrt(extent.x() * extent.y() / static_cast<double>(segments.size()));
+    if (!(side_ > 0) || !std::isfinite(side_)) side_ = std::max({extent.x(), extent.y(), 1.0});
+    constexpr double kMaxCells = 1 << 11;  // per axis
+    cols_ = static_cast<std::size_t>(std::min(kMaxCells, std::floor(extent.x() / side_) + 1));
+    rows_ = static_cast<std::size_t>(std::min(kMaxCells, std::floor(extent.y() / side_) + 1));
+    cells_.assign(cols_ * rows_, Cdt::Vertex_handle());
+  }
+
+  /// A face near p to start its location from (null: CGAL's default start).
+  FaceHandle hint(const Point& p) const {
+    if (cells_.empty()) return last_ != Cdt::Vertex_handle() ? last_->face() : FaceHandle();
+    const auto [i, j] = cell(p);
+    for (std::size_t r = 0; r <= kReach; ++r) {
+      for (std::size_t y = j >= r ? j - r : 0; y <= std::min(j + r, rows_ - 1); ++y) {
+        for (std::size_t x = i >= r ? i - r : 0; x <= std::min(i + r, cols_ - 1); ++x) {
+          if (const Cdt::Vertex_handle v = cells_[y * cols_ + x]; v != Cdt::Vertex_handle()) return v->face();
+        }
+      }
+    }
+    return last_ != Cdt::Vertex_handle() ? last_->face() : FaceHandle();
+  }
+
+  void add(Cdt::Vertex_handle v, const Point& p) {
+    last_ = v;
+    if (cells_.empty()) return;
+    const auto [i, j] = cell(p);
+    cells_[j * cols_ + i] = v;
+  }
+
+ private:
+  static constexpr std::size_t kReach = 2;
+
+  std::pair<std::size_t, std::size_t> cell(const Point& p) const {
+    const auto along = [&](double v, double origin, std::size_t n) {
+      const double c = std::floor((v - origin) / side_);
+      return c <= 0 ? std::size_t{0} : std::min(static_cast<std::size_t>(c), n - 1);
+    };
+    return {along(p.x(), lo_.x(), cols_), along(p.y(), lo_.y(), rows_)};
+  }
+
+  Point lo_ = Point::Zero(), hi_ = Point::Zero();
+  double side_ = 1;
+  std::size_t cols_ = 0, rows_ = 0;
+  std::vector<Cdt::Vertex_handle> cells_;
+  Cdt::Vertex_handle last_;
+};
+
+Cdt::Vertex_handle insert_near(Cdt& cdt, NearbyVertices& nearby, const Point& x) {
+  const CgalPoint p = to_cgal(x);
   Cdt::Locate_type type;
   int index = 0;
-  const FaceHandle face = cdt.locate(p, type, index, hint);
-  if (type == Cdt::FACE || type == Cdt::VERTEX) return cdt.insert(p, type, face, index);
-  return cdt.insert(p);
+  const FaceHandle face = cdt.locate(p, type, index, nearby.hint(x));
+  const Cdt::Vertex_handle v = type == Cdt::FACE || type == Cdt::VERTEX ? cdt.insert(p, type, face, index)
+                                                                        : cdt.insert(p);
+  nearby.add(v, x);
+  return v;
 }
 
 void insert_constraints(Cdt& cdt, const Workspace& w) {
-  FaceHandle hint;
-  for (const ConstraintSegment& s : constraint_segments(w)) {
-    const Cdt::Vertex_handle a = insert_near(cdt, to_cgal(s[0]), hint);
-    const Cdt::Vertex_handle b = insert_near(cdt, to_cgal(s[1]), a->face());
+  const std::vector<ConstraintSegment> segments = constraint_segments(w);
+  NearbyVertices nearby(segments);
+  for (const ConstraintSegment& s : segments) {
+    const Cdt::Vertex_handle a = insert_near(cdt, nearby, s[0]);
+    const Cdt::Vertex_handle b = insert_near(cdt, nearby, s[1]);
     cdt.insert_constraint(a, b);
-    hint = b->face();
   }
 }
 
