@@ -9,6 +9,8 @@ target_compile_definitions(bench_logic_parse PRIVATE
 if(TARGET tlmp::abstraction)
   add_executable(bench_triangulate bench_triangulate.cpp)
   target_link_libraries(bench_triangulate PRIVATE tlmp::abstraction tlmp::options)
+  # The obstacles axis (--obstacles) runs the world generator built beside it.
+  add_dependencies(bench_triangulate make_world)
 endif()
 
 # Planning on the product D' x B (issue 5): grids and random worlds of 10^2 … 10^6 triangles,

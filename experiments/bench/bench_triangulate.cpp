@@ -2,8 +2,12 @@
 // CGAL share (insertion, refinement), FTS construction time, CPU time of both, peak memory. Each size runs in a child process so that its peak resident set (VmHWM) is its own.
 //
 //   bench_triangulate [--quick] [--csv FILE] [N ...]   (default: 1000 10000 100000 1000000)
+//                     [--obstacles K ... [--obstacles-csv FILE]]
 //
 // Prints a table; --csv also writes one CSV row per size for experiments/run-all and plot.
+// --obstacles adds the obstacles axis: the worlds of `make_world --seed 3 --obstacles K --size
+// K/10 K/10` (the generator beside this program, experiments/make_world), loaded and
+// triangulated without refinement, one child process each.
 //
 // The world: a 100 × 80 room with six obstacles and five regions (two overlapping, one
 // crossing an obstacle, one crossing the boundary), refined by max_area (and a 20° minimum
@@ -20,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +34,7 @@
 
 #include "tlmp/abstraction/fts.hpp"
 #include "tlmp/abstraction/triangulation.hpp"
+#include "tlmp/abstraction/workspace.hpp"
 
 #include "csv.hpp"
 
@@ -43,6 +49,10 @@ constexpr std::string_view kUsage = R"(usage: bench_triangulate [options] [N ...
   --quick      the sizes 1000 and 10000 only (CI smoke), unless sizes are given
   --csv FILE   also write one CSV row per size:
                nominal,triangles,seconds_total,seconds_cgal,seconds_fts,peak_mb
+  --obstacles K ...    also the worlds of make_world --seed 3 --obstacles K --size K/10 K/10
+                       (the counts follow the option up to the next option)
+  --obstacles-csv FILE one CSV row per obstacle count:
+                       obstacles,triangles,seconds_total,seconds_cgal,seconds_fts,peak_mb
   --help       this text
 )";
 
@@ -51,6 +61,8 @@ constexpr std::array kQuickTargets = {1e3, 1e4};
 struct Options {
   std::vector<double> targets;
   std::optional<std::string> csv;
+  std::vector<std::size_t> obstacles;
+  std::optional<std::string> obstacles_csv;
 };
 
 Options parse_options(int argc, char** argv) {
@@ -58,6 +70,23 @@ Options parse_options(int argc, char** argv) {
   bool quick = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
+    if (arg == "--obstacles") {
+      for (; i + 1 < argc && argv[i + 1][0] != '-'; ++i) {
+        const std::string_view count = argv[i + 1];
+        std::size_t k = 0;
+        const auto [end, error] = std::from_chars(count.data(), count.data() + count.size(), k);
+        if (error != std::errc() || end != count.data() + count.size() || k < 10)
+          throw std::invalid_argument("--obstacles: not a count of at least 10: " + std::string(count));
+        o.obstacles.push_back(k);
+      }
+      if (o.obstacles.empty()) throw std::invalid_argument("--obstacles needs at least one count");
+      continue;
+    }
+    if (arg == "--obstacles-csv") {
+      if (i + 1 >= argc) throw std::invalid_argument("--obstacles-csv needs a value");
+      o.obstacles_csv = argv[++i];
+      continue;
+    }
     if (arg == "--help") {
       std::fputs(kUsage.data(), stdout);
       std::exit(0);
@@ -136,7 +165,7 @@ struct Row {
   double seconds_triangulate = 0, seconds_cgal = 0, seconds_fts = 0, cpu = 0, peak = 0;
 };
 
-Row run(double max_area) {
+Row run_size(double max_area) {
   const Workspace w = bench_world();
   MeshOptions options;
   options.max_area = max_area;
@@ -151,8 +180,35 @@ Row run(double max_area) {
           stats.seconds_cgal, fts_seconds, cpu_seconds() - cpu_start, peak_mib()};
 }
 
+/// The world of make_world --seed 3 --obstacles K --size K/10 K/10, written by the generator
+/// next to this program (experiments/make_world), triangulated as its file says (no
+/// refinement). The FTS starts at the world's initial point.
+Row run_obstacles(std::size_t obstacles) {
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::filesystem::path generator =
+      std::filesystem::path(self).parent_path().parent_path() / "make_world" / "make_world";
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("bench_triangulate_" + std::to_string(getpid()) + ".json");
+  const std::string side = std::to_string(static_cast<double>(obstacles) / 10);
+  const std::string command = generator.string() + " --seed 3 --obstacles " + std::to_string(obstacles) +
+                              " --size " + side + " " + side + " --out " + file.string() + " 2>/dev/null";
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("make_world failed: " + command);
+  const Workspace w = load_world(file);
+  std::filesystem::remove(file);
+  TriangulationStats stats;
+  const double cpu_start = cpu_seconds();
+  const Triangulation t = triangulate(w, w.mesh, &stats);
+  const auto start = std::chrono::steady_clock::now();
+  if (!w.initial) throw std::runtime_error("make_world wrote no initial point");
+  const Fts fts(t, *w.initial);
+  const double fts_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {0, t.num_triangles(), t.vertices().size(), fts.num_edges(), stats.seconds_total,
+          stats.seconds_cgal, fts_seconds, cpu_seconds() - cpu_start, peak_mib()};
+}
+
 /// Runs one size in a child process and reads its row back through a pipe.
-Row run_isolated(double max_area) {
+template <class Run>
+Row run_isolated(Run run) {
   int fd[2];
   if (pipe(fd) != 0) std::exit(1);
   const pid_t child = fork();
@@ -160,7 +216,7 @@ Row run_isolated(double max_area) {
     close(fd[0]);
     // The child leaves by _exit only: the parent's buffered output is not the child's to flush.
     try {
-      const Row row = run(max_area);
+      const Row row = run();
       if (write(fd[1], &row, sizeof row) != static_cast<ssize_t>(sizeof row)) _exit(1);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_triangulate: %s\n", e.what());
@@ -175,7 +231,7 @@ Row run_isolated(double max_area) {
   int status = 0;
   waitpid(child, &status, 0);
   if (!ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::fprintf(stderr, "bench_triangulate: the run with max_area %g failed\n", max_area);
+    std::fprintf(stderr, "bench_triangulate: a run failed\n");
     std::exit(1);
   }
   return row;
@@ -190,17 +246,17 @@ int main(int argc, char** argv) try {
 
   // Calibration: the number of triangles is about free area / (k · max_area); k from a small run.
   const double free_area = 100 * 80 - (15 * 10 + 5 * 45 + 20 * 5 + 10 * 20 + 20 * 5 + 10 * 10);
-  const Row probe = run_isolated(free_area / 2000);
+  const Row probe = run_isolated([&] { return run_size(free_area / 2000); });
   double k = free_area / (static_cast<double>(probe.triangles) * probe.max_area);
 
   std::printf("%10s %10s %10s %10s %10s %9s %7s %8s %9s %9s\n", "target", "max_area", "triangles",
               "vertices", "fts_edges", "wall_s", "cgal%", "fts_s", "cpu_s", "peak_MiB");
   for (double target : options.targets) {
-    Row r = run_isolated(free_area / (k * target));
+    Row r = run_isolated([&] { return run_size(free_area / (k * target)); });
     // The count is not quite proportional to 1/max_area (the band along the constraints): one
     // correction brings it within a few percent of the target.
     k *= target / static_cast<double>(r.triangles);
-    if (std::abs(static_cast<double>(r.triangles) / target - 1) > 0.03) r = run_isolated(free_area / (k * target));
+    if (std::abs(static_cast<double>(r.triangles) / target - 1) > 0.03) r = run_isolated([&] { return run_size(free_area / (k * target)); });
     std::printf("%10.0f %10.4g %10zu %10zu %10zu %9.3f %6.1f%% %8.3f %9.3f %9.1f\n", target, r.max_area,
                 r.triangles, r.vertices, r.fts_edges, r.seconds_triangulate,
                 100 * r.seconds_cgal / r.seconds_triangulate, r.seconds_fts, r.cpu, r.peak);
@@ -208,6 +264,24 @@ int main(int argc, char** argv) try {
     if (csv) {
       csv->row({csv_number(target), std::to_string(r.triangles), csv_number(r.seconds_triangulate),
                 csv_number(r.seconds_cgal), csv_number(r.seconds_fts), r.peak < 0 ? "" : csv_number(r.peak)});
+    }
+  }
+  if (!options.obstacles.empty()) {
+    std::optional<CsvFile> obstacles_csv = tlmp::bench::open_csv(
+        options.obstacles_csv, {"obstacles", "triangles", "seconds_total", "seconds_cgal", "seconds_fts", "peak_mb"});
+    std::printf("\nmake_world --seed 3 --obstacles K --size K/10 K/10, no refinement:\n\n");
+    std::printf("%10s %10s %10s %10s %9s %7s %8s %9s %9s\n", "obstacles", "triangles", "vertices", "fts_edges",
+                "wall_s", "cgal%", "fts_s", "cpu_s", "peak_MiB");
+    for (const std::size_t k : options.obstacles) {
+      const Row r = run_isolated([&] { return run_obstacles(k); });
+      std::printf("%10zu %10zu %10zu %10zu %9.3f %6.1f%% %8.3f %9.3f %9.1f\n", k, r.triangles, r.vertices,
+                  r.fts_edges, r.seconds_triangulate, 100 * r.seconds_cgal / r.seconds_triangulate, r.seconds_fts,
+                  r.cpu, r.peak);
+      std::fflush(stdout);
+      if (obstacles_csv) {
+        obstacles_csv->row({std::to_string(k), std::to_string(r.triangles), csv_number(r.seconds_triangulate),
+                            csv_number(r.seconds_cgal), csv_number(r.seconds_fts), r.peak < 0 ? "" : csv_number(r.peak)});
+      }
     }
   }
   return 0;
