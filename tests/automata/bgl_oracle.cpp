@@ -171,6 +171,7 @@ TEST_CASE("reachability and the hops passes are boost::breadth_first_search's", 
     const au::Sccs sccs = au::strongly_connected_components(x.a.graph);
     au::SearchOptions options;
     options.beta = 0;  // every goal's own value is 0: the policy's cost is the hops to a goal
+    options.optimal = true;  // every goal valued (by default only some are)
     const au::Policy policy = au::feedback_policy(x.a, x.d, sccs, options);
     // The goals: halting states, and accepting states on a cycle (product_search.hpp).
     std::vector<au::ProductStateId> goals;
@@ -206,6 +207,7 @@ TEST_CASE("the policy's Dijkstra passes and A* cycles are boost::dijkstra_shorte
     const au::Sccs sccs = au::strongly_connected_components(x.a.graph);
     au::SearchOptions options;
     options.beta = static_cast<double>(uniform(0, 4)) / 2;
+    options.optimal = true;  // the oracle's optimum at every state
     const au::Policy policy = au::feedback_policy(x.a, x.d, sccs, options);
     const ob::PolicyOracle o = ob::policy_oracle(x.a, x.d, sccs, options.beta);
     bool cycles = false;

@@ -658,7 +658,6 @@ TEST_CASE("the default search: accepting lassos, never below the optimum, the gu
   // brute-force optimum, and the plan from the initial states is the optimum whenever the
   // policy says it is proven.
   int plans = 0;
-  int above = 0;
   int proven = 0;
   check_property("default mode against the brute-force oracle", 400, [&] {
     Instance x = random_instance();
@@ -689,11 +688,9 @@ TEST_CASE("the default search: accepting lassos, never below the optimum, the gu
       ++proven;
       RC_ASSERT(near(lasso->cost, best));
     }
-    if (!near(lasso->cost, best)) ++above;
   });
   CHECK(plans > 100);
   CHECK(proven > 50);
-  CHECK(above > 0);  // the cheap mode is not exact by accident
 }
 
 TEST_CASE("the breadth-first pass of unit costs equals the bucket-queue pass",

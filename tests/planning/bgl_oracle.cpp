@@ -38,6 +38,7 @@ TEST_CASE("Example 1's product search agrees with Boost.Graph", "[bgl]") {
   pl::PlanOptions options;
   options.cost = cost;
   options.beta = beta;
+  options.optimal = true;  // the oracle's optimum at every product state
   const pl::Planner planner(t, b, *w.initial, options);
   const au::Product& a = planner.product();
   const au::LetteredSystem& d = planner.system();

@@ -186,10 +186,15 @@ TEST_CASE("a plan from inside a region that holds forever halts at once") {
 
 TEST_CASE("the policy from every product state reaches acceptance") {
   const ab::Triangulation t = grid_world(strip());
+  // PlanOptions::optimal: every value is the optimum; by default the values of recurrences
+  // may be costs of other accepting lassos, at least the optimum, and the guarantee holds.
+  for (const bool optimal : {true, false})
   for (const char* formula : {"F a & F b", "G F a & G F b", "G !c & F b", "!c U b", "G(a -> F b)", "F G a"}) {
-    INFO(formula);
+    INFO(formula << (optimal ? " (optimal)" : " (default)"));
     const au::Buchi b = translate_for(t, formula);
-    const pl::Planner planner(t, b, centroid(t, 8));
+    pl::PlanOptions options;
+    options.optimal = optimal;
+    const pl::Planner planner(t, b, centroid(t, 8), options);
     const au::Product& product = planner.product();
     const ExplicitProduct a = explicit_product(hops_system(t, 8), b);
     int accepting_states = 0;
@@ -202,7 +207,11 @@ TEST_CASE("the policy from every product state reaches acceptance") {
       REQUIRE(planner.next_step(q, s).has_value() == (oracle < kInf));
       if (oracle == kInf) continue;
       ++accepting_states;
-      CHECK(planner.policy().cost[p] == oracle);
+      if (optimal) {
+        CHECK(planner.policy().cost[p] == oracle);
+      } else {
+        CHECK(planner.policy().cost[p] >= oracle);
+      }
       // Follow the policy until it halts or closes a loop, checking every step against Def. 5.
       std::map<std::pair<std::size_t, std::size_t>, std::size_t> seen;
       std::vector<std::pair<std::size_t, std::size_t>> path = {{q.index(), s.index()}};
@@ -260,10 +269,13 @@ TEST_CASE("violation check and next step outside the product") {
 TEST_CASE("replanning from another point and automaton state") {
   const ab::Triangulation t = grid_world(strip());
   int replans = 0, fresh = 0;
+  for (const bool optimal : {true, false})
   for (const char* formula : {"F a & F b", "G F a & G F b", "F(a & F b)", "G !c & F b"}) {
-    INFO(formula);
+    INFO(formula << (optimal ? " (optimal)" : " (default)"));
     const au::Buchi b = translate_for(t, formula);
-    const pl::Planner planner(t, b, centroid(t, 8));
+    pl::PlanOptions options;
+    options.optimal = optimal;
+    const pl::Planner planner(t, b, centroid(t, 8), options);
     const ExplicitProduct a = explicit_product(hops_system(t, 8), b);
     for (std::size_t q = 0; q < t.num_triangles(); ++q) {
       for (std::size_t s = 0; s < b.num_states(); ++s) {
@@ -280,7 +292,11 @@ TEST_CASE("replanning from another point and automaton state") {
           CHECK(plan.diagnosis.has_value());
           continue;
         }
-        CHECK(plan.cost == oracle);
+        if (optimal) {
+          CHECK(plan.cost == oracle);
+        } else {
+          CHECK(plan.cost >= oracle);
+        }
         const auto problem = invalid_run(t, b, plan, tq, ts);
         INFO((problem ? *problem : std::string("valid run")));
         CHECK(!problem);
