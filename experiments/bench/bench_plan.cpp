@@ -754,6 +754,46 @@ void write_csv_row(CsvFile& csv, const WorldSize& size, const Task& task, pl::Co
 
 using Key = std::tuple<WorldKind, std::size_t, std::string_view, pl::CostModel>;
 
+/// The growth of the pipeline's time with the product: per task, world and cost model, the
+/// least-squares slope k of log(total time) against log(product states) over the cases of at
+/// least 10^3 nominal triangles that planned (below that, fixed costs dominate): time ∝ states^k.
+void print_growth(const std::map<Key, Outcome>& results) {
+  struct Series {
+    std::vector<double> x, y;
+  };
+  std::map<std::tuple<std::string_view, WorldKind, pl::CostModel>, Series> series;
+  for (const auto& [key, outcome] : results) {
+    const auto& [world, parameter, task, cost] = key;
+    const bool large = world == WorldKind::Grid ? parameter >= 22 : parameter >= 1000;
+    if (!large || !outcome.measured || !outcome.measured->search_limit.empty() || !outcome.measured->satisfiable) continue;
+    Series& s = series[{task, world, cost}];
+    s.x.push_back(std::log(static_cast<double>(outcome.measured->product_states)));
+    s.y.push_back(std::log(outcome.measured->total()));
+  }
+  if (series.empty()) return;
+  std::printf("\n### Growth: total time ∝ (product states)^k, sizes from 10^3 triangles\n\n");
+  std::printf("| task | world | cost | sizes | product states | k |\n|---|---|---|--:|---|--:|\n");
+  for (const auto& [key, s] : series) {
+    const auto& [task, world, cost] = key;
+    if (s.x.size() < 3) continue;
+    const double n = static_cast<double>(s.x.size());
+    double mx = 0, my = 0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      mx += s.x[i] / n;
+      my += s.y[i] / n;
+    }
+    double sxy = 0, sxx = 0;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      sxy += (s.x[i] - mx) * (s.y[i] - my);
+      sxx += (s.x[i] - mx) * (s.x[i] - mx);
+    }
+    const auto [lo, hi] = std::minmax_element(s.x.begin(), s.x.end());
+    std::printf("| %.*s | %s | %s | %zu | %.0f … %.0f | %.2f |\n", static_cast<int>(task.size()), task.data(),
+                world_name(world), cost_name(cost), s.x.size(), std::exp(*lo), std::exp(*hi), sxy / sxx);
+  }
+  std::fflush(stdout);
+}
+
 /// One case run in the default mode and with SearchOptions::optimal (--compare-optimal).
 struct Comparison {
   const Task* task;
@@ -910,6 +950,7 @@ int main(int argc, char** argv) {
   if (std::find_if(settings.tasks.begin(), settings.tasks.end(), [](const Task* t) { return t->name == "coverage"; }) !=
       settings.tasks.end())
     print_summary(results);
+  print_growth(results);
   print_comparisons(comparisons);
   return 0;
 }
