@@ -279,6 +279,21 @@ TEST_CASE("the accepting-cycle searches give the same plan on any number of thre
   CHECK_THAT(help.out, Catch::Contains("--max-cycle-work") && Catch::Contains("--threads"));
 }
 
+TEST_CASE("the optimal mode searches every accepting cycle: the same cost here, more cycle work") {
+  const std::string world = room();
+  const Run fast = tlmp({"plan", "--json", world, "G F area1 & G F area2"});
+  const Run exact = tlmp({"plan", "--json", world, "G F area1 & G F area2", "--optimal"});
+  INFO(fast.err << exact.err);
+  REQUIRE(fast.status == 0);
+  REQUIRE(exact.status == 0);
+  const auto f = json::parse(fast.out);
+  const auto e = json::parse(exact.out);
+  CHECK(f["cost"].get<double>() == e["cost"].get<double>());
+  CHECK(f["cycle_work"].get<std::size_t>() <= e["cycle_work"].get<std::size_t>());
+  CHECK_THAT(tlmp({"plan", "--help"}).out, Catch::Contains("--optimal"));
+  CHECK_THAT(tlmp({"simulate", "--help"}).out, Catch::Contains("--optimal"));
+}
+
 TEST_CASE("a region that formulas must quote plans quoted, and unquoted the warning says so") {
   const std::string world = write_file("goal.json", kGoal).string();
   const Run quoted = tlmp({"plan", world, "F \"Goal\"", "--json"});
