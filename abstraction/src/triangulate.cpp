@@ -25,9 +25,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -238,10 +241,89 @@ double world_tolerance(const Workspace& w) {
 /// 845; overlapping rectangles crossing holes) Delaunay refinement then failed an assertion in
 /// CGAL, made a flat triangle or did not stop. The pieces go in edge by edge, in the order the
 /// rings were inserted before, so that worlds without crossings keep their triangulation.
+///
+/// Each point is located from a vertex already inserted near it (the last one in its cell of
+/// a coarse grid, else in a neighbouring cell, else the last vertex) instead of from CGAL's
+/// default start, whose walk crosses the triangulation and made the insertion quadratic in the
+/// number of obstacles. A point inside a face or on a vertex has one location whatever the
+/// walk; on an edge or outside the hull the face found depends on the walk, so those few points
+/// are located the old way, and the triangulation is the one the default start gives.
+class NearbyVertices {
+ public:
+  NearbyVertices(const std::vector<ConstraintSegment>& segments) {
+    if (segments.empty()) return;
+    lo_ = hi_ = segments[0][0];
+    for (const ConstraintSegment& s : segments) {
+      for (const Point& p : s) {
+        lo_ = lo_.cwiseMin(p);
+        hi_ = hi_.cwiseMax(p);
+      }
+    }
+    const Point extent = hi_ - lo_;
+    side_ = std::sqrt(extent.x() * extent.y() / static_cast<double>(segments.size()));
+    if (!(side_ > 0) || !std::isfinite(side_)) side_ = std::max({extent.x(), extent.y(), 1.0});
+    constexpr double kMaxCells = 1 << 11;  // per axis
+    cols_ = static_cast<std::size_t>(std::min(kMaxCells, std::floor(extent.x() / side_) + 1));
+    rows_ = static_cast<std::size_t>(std::min(kMaxCells, std::floor(extent.y() / side_) + 1));
+    cells_.assign(cols_ * rows_, Cdt::Vertex_handle());
+  }
+
+  /// A face near p to start its location from (null: CGAL's default start).
+  FaceHandle hint(const Point& p) const {
+    if (cells_.empty()) return last_ != Cdt::Vertex_handle() ? last_->face() : FaceHandle();
+    const auto [i, j] = cell(p);
+    for (std::size_t r = 0; r <= kReach; ++r) {
+      for (std::size_t y = j >= r ? j - r : 0; y <= std::min(j + r, rows_ - 1); ++y) {
+        for (std::size_t x = i >= r ? i - r : 0; x <= std::min(i + r, cols_ - 1); ++x) {
+          if (const Cdt::Vertex_handle v = cells_[y * cols_ + x]; v != Cdt::Vertex_handle()) return v->face();
+        }
+      }
+    }
+    return last_ != Cdt::Vertex_handle() ? last_->face() : FaceHandle();
+  }
+
+  void add(Cdt::Vertex_handle v, const Point& p) {
+    last_ = v;
+    if (cells_.empty()) return;
+    const auto [i, j] = cell(p);
+    cells_[j * cols_ + i] = v;
+  }
+
+ private:
+  static constexpr std::size_t kReach = 2;
+
+  std::pair<std::size_t, std::size_t> cell(const Point& p) const {
+    const auto along = [&](double v, double origin, std::size_t n) {
+      const double c = std::floor((v - origin) / side_);
+      return c <= 0 ? std::size_t{0} : std::min(static_cast<std::size_t>(c), n - 1);
+    };
+    return {along(p.x(), lo_.x(), cols_), along(p.y(), lo_.y(), rows_)};
+  }
+
+  Point lo_ = Point::Zero(), hi_ = Point::Zero();
+  double side_ = 1;
+  std::size_t cols_ = 0, rows_ = 0;
+  std::vector<Cdt::Vertex_handle> cells_;
+  Cdt::Vertex_handle last_;
+};
+
+Cdt::Vertex_handle insert_near(Cdt& cdt, NearbyVertices& nearby, const Point& x) {
+  const CgalPoint p = to_cgal(x);
+  Cdt::Locate_type type;
+  int index = 0;
+  const FaceHandle face = cdt.locate(p, type, index, nearby.hint(x));
+  const Cdt::Vertex_handle v = type == Cdt::FACE || type == Cdt::VERTEX ? cdt.insert(p, type, face, index)
+                                                                        : cdt.insert(p);
+  nearby.add(v, x);
+  return v;
+}
+
 void insert_constraints(Cdt& cdt, const Workspace& w) {
-  for (const ConstraintSegment& s : constraint_segments(w)) {
-    const Cdt::Vertex_handle a = cdt.insert(to_cgal(s[0]));
-    const Cdt::Vertex_handle b = cdt.insert(to_cgal(s[1]));
+  const std::vector<ConstraintSegment> segments = constraint_segments(w);
+  NearbyVertices nearby(segments);
+  for (const ConstraintSegment& s : segments) {
+    const Cdt::Vertex_handle a = insert_near(cdt, nearby, s[0]);
+    const Cdt::Vertex_handle b = insert_near(cdt, nearby, s[1]);
     cdt.insert_constraint(a, b);
   }
 }
@@ -310,41 +392,133 @@ FaceHandle largest_face(const std::vector<FaceHandle>& cell) {
                            [](FaceHandle a, FaceHandle b) { return face_area(a) < face_area(b); });
 }
 
-/// Exact test of the closed free space; nullopt when x is on one of its rings.
-std::optional<bool> free_space_contains_exactly(
-    const std::vector<std::vector<std::vector<CgalPoint>>>& pieces, const CgalPoint& x) {
-  bool inside = false;
-  for (const auto& rings : pieces) {
-    for (std::size_t r = 0; r < rings.size(); ++r) {
-      const auto side = CGAL::bounded_side_2(rings[r].begin(), rings[r].end(), x, Epick());
-      if (side == CGAL::ON_BOUNDARY) return std::nullopt;
-      // Ring 0 is the outer boundary (x must be inside), the others are holes (x must not be).
-      if ((r == 0) != (side == CGAL::ON_BOUNDED_SIDE)) break;
-      if (r + 1 == rings.size()) inside = true;
+/// The free space's rings for exact point tests, each piece's holes indexed by a uniform grid
+/// of their bounding boxes: a point strictly outside a ring's bounding box is strictly outside
+/// the ring, so only the holes whose boxes cover the point's cell are tested, in their order —
+/// the answers of testing every ring, at a cost independent of the number of holes.
+class FreeSpaceRings {
+ public:
+  explicit FreeSpaceRings(const Workspace& w) {
+    for (const PolygonWithHoles& piece : w.free_space) {
+      Piece& out = pieces_.emplace_back();
+      out.outer = ring_of(piece.outer);
+      for (const Polygon& hole : piece.holes) out.holes.push_back(ring_of(hole));
+      index(out);
     }
   }
-  return inside;
-}
+
+  /// Exact test of the closed free space; nullopt when x is on one of its rings.
+  std::optional<bool> contains(const CgalPoint& x) const {
+    bool inside = false;
+    for (const Piece& piece : pieces_) {
+      // Ring 0 is the outer boundary (x must be inside), the others are holes (x must not be).
+      const auto outer = side(piece.outer, x);
+      if (outer == CGAL::ON_BOUNDARY) return std::nullopt;
+      if (outer != CGAL::ON_BOUNDED_SIDE) continue;
+      bool in_hole = false;
+      for (const std::uint32_t h : piece.candidates(x)) {
+        const auto s = side(piece.holes[h], x);
+        if (s == CGAL::ON_BOUNDARY) return std::nullopt;
+        if (s == CGAL::ON_BOUNDED_SIDE) {
+          in_hole = true;
+          break;
+        }
+      }
+      if (!in_hole) inside = true;
+    }
+    return inside;
+  }
+
+ private:
+  struct Ring {
+    std::vector<CgalPoint> points;
+    double lo_x, lo_y, hi_x, hi_y;  ///< the bounding box
+  };
+  struct Piece {
+    Ring outer;
+    std::vector<Ring> holes;
+    double lo_x = 0, lo_y = 0, cell = 1;  ///< the grid over the outer ring's box
+    std::size_t nx = 0, ny = 0;
+    std::vector<std::uint32_t> first;  ///< CSR: the holes of cell (i, j) in increasing order
+    std::vector<std::uint32_t> hole_ids;
+
+    std::size_t column(double x) const {
+      const double c = std::floor((x - lo_x) / cell);
+      return c <= 0 ? 0 : std::min(static_cast<std::size_t>(c), nx - 1);
+    }
+    std::size_t row(double y) const {
+      const double c = std::floor((y - lo_y) / cell);
+      return c <= 0 ? 0 : std::min(static_cast<std::size_t>(c), ny - 1);
+    }
+    std::span<const std::uint32_t> candidates(const CgalPoint& x) const {
+      if (nx == 0) return {};
+      const std::size_t k = row(x.y()) * nx + column(x.x());
+      return {hole_ids.data() + first[k], hole_ids.data() + first[k + 1]};
+    }
+  };
+
+  static Ring ring_of(const Polygon& polygon) {
+    Ring ring{{}, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const Point& p : polygon) {
+      ring.points.push_back(to_cgal(p));
+      ring.lo_x = std::min(ring.lo_x, p.x());
+      ring.lo_y = std::min(ring.lo_y, p.y());
+      ring.hi_x = std::max(ring.hi_x, p.x());
+      ring.hi_y = std::max(ring.hi_y, p.y());
+    }
+    return ring;
+  }
+
+  static CGAL::Bounded_side side(const Ring& ring, const CgalPoint& x) {
+    if (x.x() < ring.lo_x || x.x() > ring.hi_x || x.y() < ring.lo_y || x.y() > ring.hi_y) {
+      return CGAL::ON_UNBOUNDED_SIDE;
+    }
+    return CGAL::bounded_side_2(ring.points.begin(), ring.points.end(), x, Epick());
+  }
+
+  /// About one hole per cell over the outer ring's box. The cell of a coordinate is monotone in
+  /// it (rounded subtraction and division are), so a point inside a hole's box lies in a cell
+  /// the box was entered in, and one outside the outer box is rejected before the grid.
+  static void index(Piece& piece) {
+    if (piece.holes.empty()) return;
+    const double width = std::max(piece.outer.hi_x - piece.outer.lo_x, 0.0);
+    const double height = std::max(piece.outer.hi_y - piece.outer.lo_y, 0.0);
+    const double area = std::max(width * height, std::numeric_limits<double>::min());
+    piece.cell = std::sqrt(area / static_cast<double>(piece.holes.size()));
+    if (!(piece.cell > 0) || !std::isfinite(piece.cell)) piece.cell = 1;
+    piece.lo_x = piece.outer.lo_x;
+    piece.lo_y = piece.outer.lo_y;
+    constexpr double kMaxSide = 1 << 12;
+    piece.nx = static_cast<std::size_t>(std::min(kMaxSide, std::floor(width / piece.cell) + 1));
+    piece.ny = static_cast<std::size_t>(std::min(kMaxSide, std::floor(height / piece.cell) + 1));
+    std::vector<std::uint32_t> count(piece.nx * piece.ny + 1, 0);
+    const auto for_cells = [&](const Ring& hole, auto&& f) {
+      for (std::size_t j = piece.row(hole.lo_y); j <= piece.row(hole.hi_y); ++j) {
+        for (std::size_t i = piece.column(hole.lo_x); i <= piece.column(hole.hi_x); ++i) f(j * piece.nx + i);
+      }
+    };
+    for (const Ring& hole : piece.holes) for_cells(hole, [&](std::size_t k) { ++count[k + 1]; });
+    for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+    piece.first = count;
+    piece.hole_ids.resize(count.back());
+    for (std::uint32_t h = 0; h < piece.holes.size(); ++h) {
+      for_cells(piece.holes[h], [&](std::size_t k) { piece.hole_ids[count[k]++] = h; });
+    }
+  }
+
+  std::vector<Piece> pieces_;
+};
 
 /// Marks the faces inside the free space: every cell lies wholly inside or outside (its rings
 /// are constraints), so one exact test of a representative face decides the cell. Cells whose
 /// every face centroid lies exactly on a ring (slivers of zero area) are left out.
 void mark_domain(Cdt& cdt, const Workspace& w) {
-  std::vector<std::vector<std::vector<CgalPoint>>> pieces;
-  for (const PolygonWithHoles& piece : w.free_space) {
-    auto& rings = pieces.emplace_back();
-    rings.emplace_back();
-    for (const Point& p : piece.outer) rings.back().push_back(to_cgal(p));
-    for (const Polygon& hole : piece.holes) {
-      rings.emplace_back();
-      for (const Point& p : hole) rings.back().push_back(to_cgal(p));
-    }
-  }
+  const FreeSpaceRings rings(w);
   for (FaceHandle f : cdt.all_face_handles()) f->set_in_domain(false);
   for (const auto& cell : find_cells(cdt, false)) {
     const bool in_domain =
-        decide_cell(cell, largest_face(cell),
-                    [&](const CgalPoint& x) { return free_space_contains_exactly(pieces, x); })
+        decide_cell(cell, largest_face(cell), [&](const CgalPoint& x) { return rings.contains(x); })
             .value_or(false);
     for (FaceHandle f : cell) f->set_in_domain(in_domain);
   }

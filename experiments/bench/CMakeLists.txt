@@ -8,6 +8,8 @@ target_compile_definitions(bench_logic_parse PRIVATE
 # process per size so that each peak memory figure is its own.
 add_executable(bench_triangulate bench_triangulate.cpp)
 target_link_libraries(bench_triangulate PRIVATE tlmp::abstraction tlmp::options)
+# The obstacles axis (--obstacles) runs the world generator built beside it.
+add_dependencies(bench_triangulate make_world)
 
 # Planning on the product D' x B: grids and random worlds of 10^2 … 10^6 triangles,
 # four tasks, hops and length costs; a driver printing Markdown tables, one child process per
