@@ -45,6 +45,10 @@ namespace pl = tlmp::planning;
 /// the run would be about the adversary, not the robot).
 constexpr long long kMaxTeleports = 1'000'000;
 
+/// The progress check of tlmp simulate (ExecutionOptions::progress_repeats): a plan's run sees
+/// each product state once between accepting visits, a replanning run a few times.
+constexpr std::size_t kProgressRepeats = 50;
+
 struct SimulateArgs {
   std::string world;
   std::string formula;
@@ -53,6 +57,7 @@ struct SimulateArgs {
   std::uint64_t seed = 0;
   std::optional<double> sample_dt;
   bool slow_down = false;
+  std::string sampling;
   std::string laps = "1";
   std::string cost = "hops";
   std::string max_replans;
@@ -96,6 +101,14 @@ Settings settings_of(const SimulateArgs& args) {
     s.execution.mode = hy::SupervisionMode::Sampled;
     s.execution.sample_dt = *args.sample_dt;
   }
+  if (!args.sampling.empty()) {
+    if (!args.sample_dt) throw UsageError("--sampling applies to sampled supervision only: give --sample-dt too");
+    if (args.sampling != "safe" && args.sampling != "plain") {
+      throw UsageError("--sampling " + args.sampling + ": expected safe or plain");
+    }
+  }
+  s.execution.sampling = args.sampling == "plain" ? hy::Sampling::Plain : hy::Sampling::Safe;
+  s.execution.progress_repeats = kProgressRepeats;
   if (args.slow_down && !args.sample_dt) {
     throw UsageError("--slow-down applies to sampled supervision only: give --sample-dt too");
   }
@@ -103,10 +116,12 @@ Settings settings_of(const SimulateArgs& args) {
   return s;
 }
 
+std::string sampling_name(const SimulateArgs& args) { return args.sampling.empty() ? "safe" : args.sampling; }
+
 std::string supervision_text(const SimulateArgs& args) {
   if (!args.sample_dt) return "event-driven (every crossing)";
   std::ostringstream out;
-  out << "sampled every " << *args.sample_dt << " s";
+  out << "sampled every " << *args.sample_dt << " s, " << sampling_name(args);
   if (args.slow_down) out << ", slowing down after repeated misses";
   return out.str();
 }
@@ -129,6 +144,7 @@ json summary_json(const SimulateArgs& args, const pl::Task& task, const Settings
             {"from", {task.start().x(), task.start().y()}},
             {"mode", args.sample_dt ? "sampled" : "event-driven"},
             {"sample_dt", args.sample_dt ? json(*args.sample_dt) : json(nullptr)},
+            {"sampling", args.sample_dt ? json(sampling_name(args)) : json(nullptr)},
             {"slow_down", args.slow_down},
             {"seed", args.seed},
             {"cost_model", args.cost},
@@ -153,6 +169,7 @@ json summary_json(const SimulateArgs& args, const pl::Task& task, const Settings
   j["divergences"] = r->divergences;
   j["missed_transitions"] = r->missed_transitions;
   j["min_speed_factor"] = r->min_speed_factor;
+  j["no_progress"] = r->no_progress;
   j["laps"] = r->laps_completed;
   j["laps_requested"] = s.execution.laps;
   j["halts"] = plan.halts;
@@ -250,7 +267,8 @@ void register_simulate_command(CLI::App& app, int& status) {
   command->footer(wrapped(
       "The robot follows the plan under a supervisor that replans after divergences, against an "
       "adversary that teleports it (Definition 1). Exit 0 when the task is completed, 1 when it "
-      "is violated or not completed."));
+      "is violated or not completed (also when the run stops for making no progress: the same "
+      "triangle and Büchi states seen again and again; the reason is stop_reason)."));
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
   command->add_option("FORMULA", args->formula, "LTL formula over the world's region names")->required();
   command->add_option("--from", args->from, "start point X,Y (default: the world's initial point)");
@@ -262,6 +280,11 @@ void register_simulate_command(CLI::App& app, int& status) {
   command->add_option("--sample-dt", args->sample_dt,
                       "sampled supervision: the supervisor sees the position only every DT seconds "
                       "(default: event-driven, every crossing)");
+  command->add_option("--sampling", args->sampling,
+                      "with --sample-dt: safe (default) holds the robot in the next triangle of the plan "
+                      "after it crossed into it until the next sample, so no transition is missed; "
+                      "plain lets the step's field act on after the crossing and can miss "
+                      "transitions (the paper's Fig. 1)");
   command->add_flag("--slow-down", args->slow_down,
                     "with --sample-dt: after two replans in a row from the same Büchi state, halve "
                     "the robot's speed (down to 1/64) until one from another state, so that "

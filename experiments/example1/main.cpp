@@ -209,6 +209,7 @@ int main(int argc, char** argv) {
     hy::ExecutionOptions sampled_options;
     sampled_options.mode = hy::SupervisionMode::Sampled;
     sampled_options.sample_dt = o.sample_dt;
+    sampled_options.sampling = hy::Sampling::Plain;  // the paper's Fig. 1: transitions missed
     // Much longer intervals can make the sampled loop circle without progress (docs/hybrid.md):
     // stop such a run early rather than after the default 10000 replans.
     sampled_options.max_replans = 2000;

@@ -36,6 +36,8 @@ const std::string kRoom = R"({
 
 std::string room() { return write_file("room.json", kRoom).string(); }
 std::string example1() { return (fs::path(TLMP_WORLDS_DIR) / "example1.json").string(); }
+/// 20 × 12 with corridors 0.5–0.9 wide between 24 blocks: many small triangles.
+std::string corridors() { return (fs::path(TLMP_WORLDS_DIR) / "corridors.json").string(); }
 
 json simulate_json(std::vector<std::string> args, int expected_status = 0) {
   args.insert(args.begin(), {"simulate", "--json"});
@@ -117,9 +119,10 @@ TEST_CASE("simulate Example 1 with sampled supervision and teleports") {
   const std::string traj_file = (scratch_dir() / "example1-traj.json").string();
   const std::string svg = (scratch_dir() / "example1.svg").string();
   const json j = simulate_json({example1(), "F area1 & F area2 & F area3 & F area4", "--sample-dt", "1",
-                                "--teleports", "2", "--seed", "3", "--out", traj_file, "--svg", svg});
+                                "--sampling", "plain", "--teleports", "2", "--seed", "3", "--out", traj_file, "--svg", svg});
   CHECK(j["accepted"] == true);
   CHECK(j["mode"] == "sampled");
+  CHECK(j["sampling"] == "plain");
   CHECK(j["sample_dt"] == 1.0);
   CHECK(j["teleports"].get<std::size_t>() + j["notes"].size() == 2);
   CHECK(j["missed_transitions"].get<std::size_t>() > 0);
@@ -135,17 +138,69 @@ TEST_CASE("simulate Example 1 with sampled supervision and teleports") {
 
 TEST_CASE("simulate --slow-down completes Example 1 sampled every 3 s, which loops without it") {
   const std::string task = "F area1 & F area2 & F area3 & F area4";
-  const json plain = simulate_json({example1(), task, "--sample-dt", "3", "--max-replans", "100"}, 1);
+  const json plain = simulate_json({example1(), task, "--sample-dt", "3", "--sampling", "plain", "--max-replans", "100"}, 1);
   CHECK(plain["accepted"] == false);
   CHECK(plain["slow_down"] == false);
   CHECK(plain["min_speed_factor"] == 1.0);
-  const json slowed = simulate_json({example1(), task, "--sample-dt", "3", "--slow-down"});
+  const json slowed = simulate_json({example1(), task, "--sample-dt", "3", "--sampling", "plain", "--slow-down"});
   CHECK(slowed["accepted"] == true);
   CHECK(slowed["observed_word_satisfies"] == true);
   CHECK(slowed["slow_down"] == true);
   CHECK(slowed["min_speed_factor"].get<double>() < 1);
   CHECK(slowed["min_speed_factor"].get<double>() >= 1.0 / 64);
   CHECK(slowed["missed_transitions"].get<std::size_t>() > 0);
+}
+
+TEST_CASE("safe sampling is the default and misses nothing where plain sampling loops") {
+  const std::string task = "F area1 & F area2 & F area3 & F area4";
+  for (const char* dt : {"0.5", "3", "6"}) {
+    INFO("dt " << dt);
+    const json safe = simulate_json({example1(), task, "--sample-dt", dt});
+    CHECK(safe["sampling"] == "safe");
+    CHECK(safe["accepted"] == true);
+    CHECK(safe["missed_transitions"] == 0);
+    CHECK(safe["replans"] == 0);
+    CHECK(safe["divergences"] == 0);
+    CHECK(safe["observed_word_satisfies"] == true);
+  }
+  const json event = simulate_json({example1(), task});
+  CHECK(event["sampling"] == nullptr);
+}
+
+TEST_CASE("a run that makes no progress stops early, exit 1, and says why") {
+  // Plain sampling every 3 s circles on Example 1 (replan after replan from the same states).
+  const json j = simulate_json({example1(), "F area1 & F area2 & F area3 & F area4", "--sample-dt", "3",
+                                "--sampling", "plain"},
+                               1);
+  CHECK(j["accepted"] == false);
+  CHECK(j["no_progress"] == true);
+  CHECK_THAT(j["stop_reason"].get<std::string>(), Catch::StartsWith("no progress:"));
+  CHECK(j["replans"].get<std::size_t>() < 10'000);
+  // With --slow-down in the corridors the speed falls to its floor and no lap is closed: the
+  // run stops long before max_time.
+  const json slowed = simulate_json({corridors(), "G F a & G F b & G !c", "--sample-dt", "1",
+                                     "--sampling", "plain", "--slow-down"},
+                                    1);
+  CHECK(slowed["no_progress"] == true);
+  CHECK(slowed["min_speed_factor"] == 1.0 / 64);
+  CHECK_THAT(slowed["stop_reason"].get<std::string>(), Catch::StartsWith("no progress:"));
+  CHECK(slowed["simulated_time"].get<double>() < 1e5);
+}
+
+TEST_CASE("safe sampling closes laps in narrow corridors at every period") {
+  const std::string traj_file = (scratch_dir() / "corridors-traj.json").string();
+  for (const char* dt : {"0.25", "0.5", "1", "2"}) {
+    INFO("dt " << dt);
+    const json j = simulate_json({corridors(), "G F a & G F b & G !c", "--sample-dt", dt, "--laps", "2",
+                                  "--out", traj_file});
+    CHECK(j["accepted"] == true);
+    CHECK(j["laps"] == 2);
+    CHECK(j["missed_transitions"] == 0);
+    CHECK(j["replans"] == 0);
+    const Run v = tlmp({"verify", corridors(), "G F a & G F b & G !c", traj_file});
+    INFO(v.out << v.err);
+    CHECK(v.status == 0);
+  }
 }
 
 TEST_CASE("simulate runs the laps of a recurrence plan") {
@@ -175,7 +230,7 @@ TEST_CASE("a run that cannot finish in time exits 1") {
   // Sampled every 2 s, the supervisor of Example 1 diverges dozens of times: a budget of one
   // replan stops the run, not accepted.
   const Run r = tlmp({"simulate", "--json", example1(), "F area1 & F area2 & F area3 & F area4",
-                      "--sample-dt", "2", "--max-replans", "1"});
+                      "--sample-dt", "2", "--sampling", "plain", "--max-replans", "1"});
   INFO(r.err);
   CHECK(r.status == 1);
   const json j = json::parse(r.out);
@@ -196,6 +251,8 @@ TEST_CASE("bad input exits 2 with tlmp: error") {
       {{"simulate", w, "G F X a"}, "has no next: X is not allowed"},
       {{"simulate", w, "F a", "--sample-dt", "0"}, "--sample-dt"},
       {{"simulate", w, "F a", "--sample-dt", "-1"}, "--sample-dt"},
+      {{"simulate", w, "F a", "--sampling", "safe"}, "--sampling"},
+      {{"simulate", w, "F a", "--sample-dt", "1", "--sampling", "fast"}, "--sampling"},
       {{"simulate", w, "F a", "--slow-down"}, "--slow-down applies to sampled supervision only"},
       {{"simulate", w, "F a", "--from", "4,2"}, "not in the free space"},  // inside the pillar
       {{"simulate", w, "F a", "--from", "4;2"}, "--from"},

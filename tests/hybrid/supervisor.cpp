@@ -375,6 +375,50 @@ TEST_CASE("sampled supervision with a short interval sees everything") {
   check_samples(r.trajectory, options.controllers.u_max);
 }
 
+TEST_CASE("safe sampling follows the plan's word at every period, one transition per sample") {
+  const Task task = example1("G F area1 & G F area3");
+  for (double dt : {0.3, 1.0, 3.0, 8.0}) {
+    INFO("dt " << dt);
+    hy::ExecutionOptions options;
+    options.mode = hy::SupervisionMode::Sampled;
+    options.sampling = hy::Sampling::Safe;
+    options.sample_dt = dt;
+    options.laps = 2;
+    const hy::ExecutionResult r = hy::run_closed_loop(task.t, task.b, task.planner, task.x0, options);
+    INFO(r.stop_reason);
+    CHECK(r.accepted);
+    CHECK(r.missed_transitions == 0);
+    CHECK(r.divergences == 0);
+    CHECK(r.trajectory.replans.empty());
+    CHECK(lo::evaluate(task.phi, r.observed_word));
+    // Every crossing goes to a neighbour, and no two fall into one sampling period.
+    const auto& transitions = r.trajectory.transitions;
+    for (std::size_t k = 1; k < transitions.size(); ++k) {
+      CHECK(transitions[k].from == transitions[k - 1].to);
+      CHECK(std::floor(transitions[k].t / dt) > std::floor(transitions[k - 1].t / dt));
+    }
+  }
+}
+
+TEST_CASE("without a progress check a circling plain run goes on; with it, it stops") {
+  const Task task = example1("F area1 & F area2 & F area3 & F area4");
+  hy::ExecutionOptions options;
+  options.mode = hy::SupervisionMode::Sampled;
+  options.sample_dt = 3;
+  options.max_replans = 300;
+  const hy::ExecutionResult unchecked = hy::run_closed_loop(task.t, task.b, task.planner, task.x0, options);
+  CHECK_FALSE(unchecked.accepted);
+  CHECK_FALSE(unchecked.no_progress);
+  CHECK(unchecked.trajectory.replans.size() == 300);
+  options.progress_repeats = 20;
+  const hy::ExecutionResult checked = hy::run_closed_loop(task.t, task.b, task.planner, task.x0, options);
+  INFO(checked.stop_reason);
+  CHECK_FALSE(checked.accepted);
+  CHECK(checked.no_progress);
+  CHECK(checked.trajectory.replans.size() < 300);
+  CHECK_THAT(checked.stop_reason, Catch::StartsWith("no progress:"));
+}
+
 TEST_CASE("recurrence plans run the requested number of laps") {
   const Task task = example1("G F area1 & G F area2");
   const pl::Plan& plan = task.planner.plan();

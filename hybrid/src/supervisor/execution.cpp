@@ -17,6 +17,7 @@ using Clock = std::chrono::steady_clock;
 Execution::Execution(const ab::Triangulation& t, const au::Buchi& b, const pl::Planner& planner,
                      const Point& x0, const ExecutionOptions& options, bool supervised)
     : tri_(t),
+      buchi_(b),
       planner_(planner),
       options_(options),
       supervised_(supervised),
@@ -56,6 +57,7 @@ ExecutionResult Execution::run() {
                                   " (plan from the same start point)");
     }
     cursor_.emplace(plan);
+    progress_budget_ = progress_budget(plan);
     note_cycle_entry();
     start_step();
     loop();
@@ -77,6 +79,12 @@ void Execution::loop() {
       result.accepted = true;
       stop(cursor_->plan().halts ? "halted in the goal triangle"
                                  : std::to_string(result.laps_completed) + " laps completed");
+      return;
+    }
+    if (t_ - last_progress_ > progress_budget_ && !goal_reached()) {
+      record_->result().no_progress = true;
+      stop("no progress: no lap completed and the goal not reached in " + describe_time(t_ - last_progress_) +
+           " s, " + std::to_string(options_.progress_repeats) + " times the plan's duration estimate");
       return;
     }
     if (reached(t_, options_.max_time)) {
@@ -107,6 +115,18 @@ void Execution::loop() {
     }
     simulate_until(t_end);
   }
+}
+
+/// ExecutionOptions::progress_repeats: the time a lap of the plan (or the halting plan) may
+/// take — progress_repeats times its exit-time bounds, plus a sample period per step when
+/// sampled (a step of safe sampling lasts until the sample after its crossing).
+double Execution::progress_budget(const pl::Plan& plan) {
+  if (options_.progress_repeats == 0 || !supervised_) return kInfinity;
+  double duration = planned_duration(controllers_, plan, 1);
+  if (!event_driven_) {
+    duration += static_cast<double>(plan.prefix.size() + plan.cycle.size()) * options_.sample_dt;
+  }
+  return static_cast<double>(options_.progress_repeats) * duration;
 }
 
 bool Execution::goal_reached() const {

@@ -7,8 +7,12 @@
 //   supervision.cpp  what the supervisor does with a transition it sees: advance, or
 //                    diverge (violation check and replanning), and the adversary's jumps
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "adversary.hpp"
 #include "common.hpp"
@@ -50,6 +54,7 @@ class Execution {
   // execution.cpp: the event loop.
   void loop();
   bool goal_reached() const;
+  double progress_budget(const planning::Plan& plan);
   void stop(std::string reason);
 
   // monitoring.cpp: the active controller and its events.
@@ -60,6 +65,7 @@ class Execution {
   void handle_instant();
   void start_step();
   void note_cycle_entry();
+  bool safe_sampling() const { return !event_driven_ && options_.sampling == Sampling::Safe; }
 
   // supervision.cpp: the supervisor (Algorithm 3) and the adversary.
   void supervise_sample();
@@ -68,11 +74,13 @@ class Execution {
   void diverge(const std::string& reason);
   void replan(const std::string& reason);
   void adapt_speed(automata::StateId s);
+  bool progress_stalled();
   bool teleport_pending() const { return adversary_.pending(options_.max_time); }
   bool harmless_target(TriangleId q) const;
   void teleport();
 
   const abstraction::Triangulation& tri_;
+  const automata::Buchi& buchi_;
   const planning::Planner& planner_;
   ExecutionOptions options_;
   bool supervised_;
@@ -96,6 +104,15 @@ class Execution {
   bool at_lap_boundary_ = false;
   bool done_ = false;
   SampleCounter samples_;
+  // The progress check (ExecutionOptions::progress_repeats): how often each product state —
+  // T(x) with the tracked Büchi states — was seen since the last accepting one, and the
+  // replans at the slow-down floor since the last accepting one.
+  std::map<std::pair<std::size_t, std::vector<std::uint32_t>>, std::size_t> visits_;
+  std::size_t floor_replans_ = 0;
+  // When a lap was last completed (or the run began, or the adversary last jumped), and the
+  // time allowed until the next one.
+  double last_progress_ = 0;
+  double progress_budget_ = kInfinity;
   Adversary adversary_;
 };
 

@@ -16,7 +16,14 @@ void Execution::simulate_until(double t_end) {
   x_ = clamp_into(tri_, q_, x_);
   AffineField field = active_.field;
   bool stop_at_crossing = true;
-  if (!event_driven_ && q_ != active_.triangle) {
+  if (safe_sampling() && q_ != active_.triangle) {
+    // Safe sampling: beyond its triangle the step's field is the terminal field of the
+    // triangle the robot is in (the planned successor), which keeps it there until the next
+    // sample shows it to the supervisor (docs/hybrid.md, "Safe sampled supervision").
+    field = controllers_.terminal_controller(q_).field;
+    field.F *= speed_;
+    field.g *= speed_;
+  } else if (!event_driven_ && q_ != active_.triangle) {
     field = saturated_hold(active_.field, x_);
     t_end = std::min(t_end, t_ + options_.simulator.output_dt);
     stop_at_crossing = false;

@@ -29,10 +29,14 @@ void Execution::supervise_sample() {
 void Execution::see_transition(const std::string& reason) {
   seen_ = q_;
   tracker_->read(observations_.valuation(q_));
+  if (progress_stalled()) return;
   const auto next = cursor_->next();
   if (next && next->triangle == q_) {
     at_lap_boundary_ = cursor_->advance();
-    if (at_lap_boundary_) ++record_->result().laps_completed;
+    if (at_lap_boundary_) {
+      ++record_->result().laps_completed;
+      last_progress_ = t_;
+    }
     note_cycle_entry();
     start_step();
     return;
@@ -41,7 +45,32 @@ void Execution::see_transition(const std::string& reason) {
 }
 
 /// The robot did not leave its triangle as planned (a wall, a stop, the time bound).
-void Execution::robot_stopped() { diverge("robot stopped"); }
+void Execution::robot_stopped() {
+  if (progress_stalled()) return;
+  diverge("robot stopped");
+}
+
+/// ExecutionOptions::progress_repeats: counts the product state seen now, and stops the run
+/// when it has come round too often since the last accepting one.
+bool Execution::progress_stalled() {
+  const std::size_t limit = options_.progress_repeats;
+  if (limit == 0 || !supervised_) return false;
+  const std::vector<au::StateId>& tracked = tracker_->states();
+  if (std::any_of(tracked.begin(), tracked.end(), [&](au::StateId s) { return buchi_.is_accepting(s); })) {
+    visits_.clear();
+    floor_replans_ = 0;
+    return false;
+  }
+  std::vector<std::uint32_t> key;
+  for (au::StateId s : tracked) key.push_back(s.value());
+  std::sort(key.begin(), key.end());
+  const std::size_t seen = ++visits_[{q_.index(), std::move(key)}];
+  if (seen < limit) return false;
+  record_->result().no_progress = true;
+  stop("no progress: triangle " + std::to_string(q_.value()) + " seen " + std::to_string(seen) +
+       " times with the same Büchi states and no accepting state in between");
+  return true;
+}
 
 /// Algorithm 3 lines 10–16: T(x) is not the expected triangle.
 void Execution::diverge(const std::string& reason) {
@@ -73,7 +102,10 @@ void Execution::replan(const std::string& reason) {
   const au::StateId s = best->buchi;
   pl::Plan plan = continuation_plan(planner_, std::move(*best), q_, x);
   record_->replan(t_, q_, s, reason);
-  if (options_.slow_down) adapt_speed(s);
+  if (options_.slow_down) {
+    adapt_speed(s);
+    if (done_) return;
+  }
   cursor_.emplace(std::move(plan));
   at_lap_boundary_ = false;
   record_->forget_laps();
@@ -88,6 +120,12 @@ void Execution::adapt_speed(au::StateId s) {
   last_replan_state_ = s;
   ExecutionResult& result = record_->result();
   result.min_speed_factor = std::min(result.min_speed_factor, speed_);
+  if (speed_ == kMinSpeedFactor) ++floor_replans_;
+  if (options_.progress_repeats != 0 && floor_replans_ >= options_.progress_repeats) {
+    result.no_progress = true;
+    stop("no progress: " + std::to_string(floor_replans_) +
+         " replans at the floor speed factor (1/64) with no accepting state in between");
+  }
 }
 
 /// Whether jumping into q keeps φ satisfiable for the tracked states (Definition 1 (iii)).
@@ -114,6 +152,9 @@ void Execution::teleport() {
   }
   const Point from = x_;
   x_ = *target;
+  // The adversary, not the robot, moved: the progress check counts afresh.
+  visits_.clear();
+  last_progress_ = t_;
   const TriangleId to = *tri_.locate(x_).triangle;
   record_->teleport(t_, from, x_, q_, to);
   resting_ = false;

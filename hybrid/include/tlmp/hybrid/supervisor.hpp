@@ -89,6 +89,22 @@ struct AdversaryOptions {
   std::vector<Scripted> script;  ///< when non-empty, used instead of random jumps
 };
 
+/// What the robot runs between two samples of the Sampled mode.
+enum class Sampling {
+  /// The paper's Fig. 1: each step's exit controller at full speed; after a crossing its field
+  /// goes on acting, saturated at u_max, until the next sample — transitions can be missed.
+  Plain,
+  /// A step's controller is the exit field of its triangle q and, beyond the exit edge, the
+  /// terminal field of the triangle the robot is then in (the planned successor q'): the
+  /// robot crosses at most the one edge from q to q' between two samples and is in q' (or
+  /// still in q) at the next one, where the supervisor sees the crossing. An unseen teleport
+  /// likewise leaves the robot in its target triangle until the next sample. No transition is
+  /// missed, so the supervisor tracks the Büchi state exactly and the plan's word is kept; only
+  /// its timing changes (a step lasts until the sample after the crossing; docs/hybrid.md,
+  /// "Safe sampled supervision").
+  Safe,
+};
+
 struct ExecutionOptions {
   SupervisionMode mode = SupervisionMode::EventDriven;
   double sample_dt = 0.5;    ///< Sampled mode only; must be > 0
@@ -106,6 +122,19 @@ struct ExecutionOptions {
   /// slower robot stays longer in each triangle, so the samples see it in a small region
   /// instead of crossing it unseen on every pass (docs/hybrid.md, "Limitation").
   bool slow_down = false;
+  /// Sampled mode only: plain (the paper's Fig. 1) or safe sampling.
+  Sampling sampling = Sampling::Plain;
+  /// Closed loop only. Progress check: the run stops (stop_reason "no progress: …",
+  /// no_progress, not accepted) when the supervisor sees the same product state — T(x) with
+  /// the tracked Büchi states — for the progress_repeats-th time since it last saw an
+  /// accepting one (it goes round in circles; a plan's run visits each product state once
+  /// between accepting visits), or when progress_repeats replans since it last saw one left
+  /// ExecutionOptions::slow_down's speed factor at its floor, or when no lap is completed
+  /// (nor the halting goal reached) within progress_repeats times the first plan's duration
+  /// estimate for one lap (its exit-time bounds, plus one sample_dt per step when sampled)
+  /// since the start, the last lap or the adversary's last jump. 0: no check (the run goes on
+  /// to max_time or max_replans).
+  std::size_t progress_repeats = 0;
 };
 
 struct ExecutionResult {
@@ -121,6 +150,8 @@ struct ExecutionResult {
   std::size_t laps_completed = 0;
   /// The smallest speed factor ExecutionOptions::slow_down used (1: none).
   double min_speed_factor = 1;
+  /// The run stopped because it made no progress (ExecutionOptions::progress_repeats).
+  bool no_progress = false;
   std::vector<automata::StateId> final_buchi;  ///< the tracked Büchi states at the end
   /// The observed label word: the label set of each triangle the robot actually entered, in
   /// order (the start triangle first; crossings and teleports; in the sampled mode also those
