@@ -50,15 +50,31 @@ std::vector<std::string> split_csv(const std::string& line) {
   return fields;
 }
 
-constexpr std::array<const char*, 23> kColumns = {
+constexpr std::array<const char*, 25> kColumns = {
     "seed",       "mode",         "formula",     "triangles",  "regions",
     "holes",      "teleports",    "formula_draws", "skipped",  "accepted",
     "supervisor_violated", "certified", "controllers", "discrete", "continuous_closed",
     "continuous_entered", "agree", "robustness", "crossings",   "replans",
-    "missed_transitions", "unseen_safety_violation", "seconds"};
+    "missed_transitions", "unseen_safety_violation", "seconds", "sample_dt", "no_progress"};
 // Then the columns untriangulable and failure_note, and the failure message (last).
 
 }  // namespace
+
+const char* mode_name(CaseMode mode) {
+  switch (mode) {
+    case CaseMode::Sampled: return "sampled";
+    case CaseMode::SafeSampled: return "safe";
+    case CaseMode::EventDriven: break;
+  }
+  return "event";
+}
+
+CaseMode mode_of(const std::string& name) {
+  if (name == "event") return CaseMode::EventDriven;
+  if (name == "sampled") return CaseMode::Sampled;
+  if (name == "safe") return CaseMode::SafeSampled;
+  throw std::invalid_argument("mode '" + name + "' is not event, sampled or safe");
+}
 
 std::string number(double x) {
   std::ostringstream out;
@@ -75,14 +91,15 @@ std::string csv_header() {
 std::string csv_row(const CaseResult& r) {
   const auto b = [](bool v) { return std::string(v ? "1" : "0"); };
   std::ostringstream out;
-  out << r.seed << ',' << (r.mode == CaseMode::Sampled ? "sampled" : "event") << ','
+  out << r.seed << ',' << mode_name(r.mode) << ','
       << quoted(r.formula) << ',' << r.triangles << ',' << r.regions << ',' << r.holes << ','
       << r.teleports << ',' << r.formula_draws << ',' << b(r.skipped) << ',' << b(r.accepted)
       << ',' << b(r.supervisor_violated) << ',' << b(r.certified) << ',' << r.controllers << ','
       << b(r.discrete) << ',' << b(r.continuous_closed) << ',' << b(r.continuous_entered) << ','
       << b(r.discrete_continuous_agree) << ',' << number(r.robustness) << ',' << r.crossings
       << ',' << r.replans << ',' << r.missed_transitions << ',' << b(r.unseen_safety_violation)
-      << ',' << number(r.seconds) << ',' << b(r.untriangulable) << ',' << quoted(r.failure_note)
+      << ',' << number(r.seconds) << ',' << number(r.sample_dt) << ',' << b(r.no_progress) << ','
+      << b(r.untriangulable) << ',' << quoted(r.failure_note)
       << ',' << quoted(r.failure) << '\n';
   return out.str();
 }
@@ -109,8 +126,7 @@ std::vector<CaseResult> parse_csv(const std::string& text, const std::string& so
       };
       CaseResult r;
       r.seed = std::stoull(f[0]);
-      if (f[1] != "event" && f[1] != "sampled") throw std::invalid_argument("mode is not event or sampled");
-      r.mode = f[1] == "sampled" ? CaseMode::Sampled : CaseMode::EventDriven;
+      r.mode = mode_of(f[1]);
       r.formula = f[2];
       r.triangles = u(3), r.regions = u(4), r.holes = u(5), r.teleports = u(6);
       r.formula_draws = u(7);
@@ -123,9 +139,11 @@ std::vector<CaseResult> parse_csv(const std::string& text, const std::string& so
       r.crossings = u(18), r.replans = u(19), r.missed_transitions = u(20);
       r.unseen_safety_violation = flag(21);
       r.seconds = std::stod(f[22]);
-      r.untriangulable = flag(23);
-      r.failure_note = f[24];
-      r.failure = f[25];
+      r.sample_dt = std::stod(f[23]);
+      r.no_progress = flag(24);
+      r.untriangulable = flag(25);
+      r.failure_note = f[26];
+      r.failure = f[27];
       results.push_back(std::move(r));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + e.what());

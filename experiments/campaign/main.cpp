@@ -3,8 +3,9 @@
 // bar on standard error, one CSV row per case (csv.hpp), and the summary table (summary.hpp)
 // (docs/verify.md).
 //
-//   campaign --cases 1000 [--seed0 1] [--shard K/N] [--csv FILE] [--sample-dt DT]
-//            [--sampled-every K] [--max-teleports K] [--no-numerical] [--quiet]
+//   campaign --cases 1000 [--seed0 1] [--shard K/N] [--csv FILE] [--sample-dt DT[,DT...]]
+//            [--sampled-every K] [--safe-sampled] [--narrow P] [--world FILE]...
+//            [--formulas FILE] [--max-teleports K] [--no-numerical] [--quiet]
 //   campaign --merge A.csv B.csv …
 //
 // Exit status: 0 when every case passed its properties, 1 when some failed (their seeds are
@@ -23,12 +24,14 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "csv.hpp"
 #include "shards.hpp"
 #include "summary.hpp"
 #include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/logic/parse.hpp"
 #include "tlmp/verify/campaign.hpp"
 
 namespace {
@@ -41,8 +44,15 @@ constexpr std::string_view kUsage = R"(usage: campaign [options]
   --seed0 S          the first seed (default 1); the campaign is seeds S .. S+N-1
   --shard K/N        run only the K-th of N disjoint parts of the seed range (1 <= K <= N)
   --csv FILE         write one CSV row per case there (default: none)
-  --sample-dt DT     supervision interval of the sampled cases (default 0.5)
+  --sample-dt DT[,DT...]  supervision interval of the sampled cases (default 0.5); with a
+                     list, the sampled cases cycle through the periods
   --sampled-every K  every K-th seed is a sampled case, 0 for none (default 4)
+  --safe-sampled     the seeds after them (seed % K == 1) are safe sampled cases, without teleports
+  --narrow P         a random world is a corridor world with probability P (default 0)
+  --world FILE       run on this world instead of random ones (repeatable: seed s uses
+                     world s mod the number given)
+  --formulas FILE    draw the formulas from FILE (one per line; blank lines and lines
+                     starting with # skipped) instead of at random
   --max-teleports K  the adversary jumps 0..K times (default 3)
   --no-numerical     skip the SUNDIALS confirmation of the controllers
   --quiet            no progress bar
@@ -59,6 +69,8 @@ struct Options {
   bool quiet = false;
   std::vector<std::string> merge;
   std::optional<std::uint64_t> dump_world;
+  std::vector<std::string> world_files;
+  std::string formula_file;
   ve::CampaignOptions campaign;
 };
 
@@ -121,7 +133,21 @@ Options parse_options(int argc, char** argv) {
     } else if (arg == "--csv") {
       o.csv = value();
     } else if (arg == "--sample-dt") {
-      o.campaign.sample_dt = parse_positive(arg, value());
+      o.campaign.sample_dts.clear();
+      std::stringstream list(value());
+      for (std::string item; std::getline(list, item, ',');) o.campaign.sample_dts.push_back(parse_positive(arg, item));
+      if (o.campaign.sample_dts.empty()) usage_error("--sample-dt needs a period");
+      o.campaign.sample_dt = o.campaign.sample_dts.front();
+      if (o.campaign.sample_dts.size() == 1) o.campaign.sample_dts.clear();
+    } else if (arg == "--safe-sampled") {
+      o.campaign.safe_sampled = true;
+    } else if (arg == "--narrow") {
+      o.campaign.world.narrow = parse_positive(arg, value());
+      if (o.campaign.world.narrow > 1) usage_error("--narrow: a probability, at most 1");
+    } else if (arg == "--world") {
+      o.world_files.push_back(value());
+    } else if (arg == "--formulas") {
+      o.formula_file = value();
     } else if (arg == "--sampled-every") {
       o.campaign.sampled_every = parse_whole<std::size_t>(arg, value());
     } else if (arg == "--max-teleports") {
@@ -142,6 +168,38 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.seed0 > UINT64_MAX - o.cases) usage_error("--seed0 + --cases overflows 64 bits");
   return o;
+}
+
+[[noreturn]] void input_error(const std::string& message) {
+  std::cerr << "campaign: error: " << message << "\n";
+  std::exit(2);
+}
+
+/// --world FILE... and --formulas FILE: the researcher's own material replaces the draws.
+void load_material(Options& o) {
+  for (const std::string& file : o.world_files) {
+    try {
+      o.campaign.worlds.push_back(tlmp::abstraction::load_world(file));
+    } catch (const std::exception& e) {
+      input_error(e.what());
+    }
+  }
+  if (o.formula_file.empty()) return;
+  std::ifstream in(o.formula_file);
+  if (!in) input_error("cannot read '" + o.formula_file + "'");
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::size_t start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') continue;
+    const tlmp::logic::ParseResult parsed = tlmp::logic::parse_formula(line);
+    if (const auto* error = std::get_if<tlmp::logic::ParseError>(&parsed)) {
+      tlmp::logic::ParseError at_line = *error;
+      at_line.line = number;
+      input_error(at_line.to_string(o.formula_file));
+    }
+    o.campaign.formulas.push_back(std::get<tlmp::logic::Formula>(parsed));
+  }
+  if (o.campaign.formulas.empty()) input_error(o.formula_file + ": no formula in the file");
 }
 
 std::string read_file(const std::string& path) {
@@ -168,7 +226,7 @@ void progress(std::size_t done, std::size_t total, std::size_t failed, std::uint
 
 int report(const std::vector<ve::CaseResult>& results, const std::string& title) {
   const ca::CampaignSummary s = ca::summarize(results);
-  std::cout << title << "\n\n" << ca::summary_table(s);
+  std::cout << title << "\n\n" << ca::summary_table(s) << "\n" << ca::mode_table(s);
   if (!s.failed_seeds.empty()) {
     std::cout << "\nfailed seeds:";
     for (std::uint64_t seed : s.failed_seeds) std::cout << ' ' << seed;
@@ -198,7 +256,8 @@ int merge(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  Options o = parse_options(argc, argv);
+  load_material(o);
   if (!o.merge.empty()) return merge(o);
   if (o.dump_world) {
     std::cout << tlmp::abstraction::world_to_json(ve::case_world(*o.dump_world, o.campaign));

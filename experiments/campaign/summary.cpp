@@ -36,7 +36,21 @@ CampaignSummary summarize(const std::vector<CaseResult>& results) {
       continue;
     }
     const bool sampled = r.mode == CaseMode::Sampled;
-    ++(sampled ? s.sampled : s.event_driven);
+    if (r.mode == CaseMode::SafeSampled) ++s.safe_sampled;
+    else ++(sampled ? s.sampled : s.event_driven);
+    ModeCounts& m = s.by_mode[{r.mode, r.mode == CaseMode::EventDriven ? 0.0 : r.sample_dt}];
+    ++m.ran;
+    m.accepted += r.accepted;
+    m.continuous += r.continuous_entered;
+    m.missed += r.missed_transitions > 0;
+    m.no_progress += r.no_progress;
+    m.failed += !r.passed();
+    m.seconds += r.seconds;
+    if (r.mode != CaseMode::EventDriven) {
+      const bool safety = !safety_conjuncts(lo::parse_formula_or_throw(r.formula)).empty();
+      m.with_safety += safety;
+      m.unseen_safety_violations += r.unseen_safety_violation;
+    }
     s.accepted += r.accepted;
     s.supervisor_violated += r.supervisor_violated;
     s.certified += r.certified;
@@ -51,7 +65,7 @@ CampaignSummary summarize(const std::vector<CaseResult>& results) {
       s.unseen_safety_violations += r.unseen_safety_violation;
       s.sampled_with_safety += !safety_conjuncts(lo::parse_formula_or_throw(r.formula)).empty();
     }
-    if (!sampled && r.accepted) s.min_robustness = std::min(s.min_robustness, r.robustness);
+    if (r.mode == CaseMode::EventDriven && r.accepted) s.min_robustness = std::min(s.min_robustness, r.robustness);
   }
   if (s.min_robustness == std::numeric_limits<double>::infinity()) s.min_robustness = 0;
   s.mean_seconds = s.cases ? seconds / static_cast<double>(s.cases) : 0;
@@ -72,6 +86,7 @@ std::string summary_table(const CampaignSummary& s) {
   }
   out << " |\n";
   out << "| ran: event-driven / sampled | " << s.event_driven << " / " << s.sampled << " |\n";
+  out << "| ran: safe sampled | " << s.safe_sampled << " |\n";
   out << "| **failed properties** | **" << s.failed << "** |\n";
   out << "| accepted by the supervisor | " << s.accepted << " / " << ran << " |\n";
   out << "| Remark 1 violations declared | " << s.supervisor_violated << " |\n";
@@ -89,6 +104,56 @@ std::string summary_table(const CampaignSummary& s) {
   out << "| least robustness of an accepted event-driven run | " << number(s.min_robustness)
       << " |\n";
   out << "| mean seconds per case | " << number(s.mean_seconds) << " |\n";
+  return out.str();
+}
+
+}  // namespace tlmp::campaign
+
+namespace tlmp::campaign {
+
+namespace {
+
+std::string percent(std::size_t part, std::size_t whole) {
+  if (whole == 0) return "–";
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(1);
+  out << 100.0 * static_cast<double>(part) / static_cast<double>(whole) << " %";
+  return out.str();
+}
+
+const char* mode_label(CaseMode mode) {
+  switch (mode) {
+    case CaseMode::Sampled: return "plain sampled";
+    case CaseMode::SafeSampled: return "safe sampled";
+    case CaseMode::EventDriven: break;
+  }
+  return "event-driven (0–3 teleports)";
+}
+
+}  // namespace
+
+std::string mode_table(const CampaignSummary& s) {
+  std::ostringstream out;
+  out << "| mode | dt (s) | runs | completed | satisfied (continuous) | with missed transitions | "
+         "stopped for no progress | real safety violations / runs with a safety conjunct | "
+         "failed properties | mean ms |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, m] : s.by_mode) {
+    out << "| " << mode_label(key.first) << " | " << (key.first == CaseMode::EventDriven ? "–" : number(key.second))
+        << " | " << m.ran << " | " << m.accepted << " (" << percent(m.accepted, m.ran) << ") | " << m.continuous
+        << " (" << percent(m.continuous, m.ran) << ") | " << m.missed << " | " << m.no_progress << " | ";
+    if (key.first == CaseMode::EventDriven) {
+      out << "– | ";
+    } else {
+      out << m.unseen_safety_violations << " / " << m.with_safety << " ("
+          << percent(m.unseen_safety_violations, m.with_safety) << ") | ";
+    }
+    std::ostringstream ms;
+    ms.setf(std::ios::fixed);
+    ms.precision(1);
+    ms << (m.ran ? 1000 * m.seconds / static_cast<double>(m.ran) : 0.0);
+    out << m.failed << " | " << ms.str() << " |\n";
+  }
   return out.str();
 }
 

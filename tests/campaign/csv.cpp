@@ -17,7 +17,9 @@ TEST_CASE("CSV rows read back to the same results") {
   tlmp::test::check_property("parse_csv(csv_row(r)) == r", 100, [] {
     ve::CaseResult r;
     r.seed = *rc::gen::arbitrary<std::uint64_t>();
-    r.mode = *rc::gen::element(ve::CaseMode::EventDriven, ve::CaseMode::Sampled);
+    r.mode = *rc::gen::element(ve::CaseMode::EventDriven, ve::CaseMode::Sampled, ve::CaseMode::SafeSampled);
+    r.sample_dt = *rc::gen::element(0.0, 0.25, 1.0 / 3.0, 2.0);
+    r.no_progress = *rc::gen::arbitrary<bool>();
     r.formula = *rc::gen::element<std::string>("F r1 & G !r2", "\"quoted\" U r3", "a, b", "");
     r.triangles = *rc::gen::inRange<std::size_t>(0, 100000);
     r.teleports = *rc::gen::inRange<std::size_t>(0, 10);
@@ -42,6 +44,8 @@ TEST_CASE("CSV rows read back to the same results") {
     RC_ASSERT(b.unseen_safety_violation == r.unseen_safety_violation);
     RC_ASSERT(b.robustness == r.robustness);
     RC_ASSERT(b.seconds == r.seconds);
+    RC_ASSERT(b.sample_dt == r.sample_dt);
+    RC_ASSERT(b.no_progress == r.no_progress);
     RC_ASSERT(b.failure == r.failure);
     RC_ASSERT(b.untriangulable == r.untriangulable);
     RC_ASSERT(b.failure_note == r.failure_note);
@@ -56,7 +60,7 @@ TEST_CASE("malformed CSV rows are rejected with their line") {
   std::vector<std::string> fields;
   std::stringstream row(good.substr(0, good.size() - 1));
   for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-  REQUIRE(fields.size() == 26);
+  REQUIRE(fields.size() == 28);
   fields[8] = "7";
   std::string bad_flag;
   for (const std::string& field : fields) bad_flag += (bad_flag.empty() ? "" : ",") + field;
@@ -68,7 +72,8 @@ TEST_CASE("the CSV's header and a row, byte for byte (the format of docs/results
   CHECK(ca::csv_header() ==
         "seed,mode,formula,triangles,regions,holes,teleports,formula_draws,skipped,accepted,"
         "supervisor_violated,certified,controllers,discrete,continuous_closed,continuous_entered,agree,"
-        "robustness,crossings,replans,missed_transitions,unseen_safety_violation,seconds,untriangulable,"
+        "robustness,crossings,replans,missed_transitions,unseen_safety_violation,seconds,sample_dt,"
+        "no_progress,untriangulable,"
         "failure_note,failure\n");
   ve::CaseResult r;
   r.seed = 2, r.formula = "Fr1 & \"r2\"", r.triangles = 166, r.regions = 3, r.holes = 3, r.teleports = 3;
@@ -78,5 +83,5 @@ TEST_CASE("the CSV's header and a row, byte for byte (the format of docs/results
   r.failure = "a, b";
   CHECK(ca::csv_row(r) ==
         "2,event,\"Fr1 & \"\"r2\"\"\",166,3,3,3,1,0,1,0,1,20,1,1,1,1,0.15946900527698293,9,3,0,0,"
-        "0.10000000000000001,0,\"\",\"a, b\"\n");
+        "0.10000000000000001,0,0,0,\"\",\"a, b\"\n");
 }

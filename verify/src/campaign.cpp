@@ -33,6 +33,10 @@ namespace tlmp::verify {
 
 namespace {
 
+/// The progress check of the closed loop (hybrid::ExecutionOptions::progress_repeats), as in
+/// tlmp simulate: a circling run stops instead of going on to max_replans.
+constexpr std::size_t kProgressRepeats = 50;
+
 namespace ab = tlmp::abstraction;
 namespace au = tlmp::automata;
 namespace hy = tlmp::hybrid;
@@ -159,16 +163,49 @@ std::optional<ab::Point> initial_point(std::mt19937_64& rng, const ab::Workspace
   return std::nullopt;
 }
 
+/// Positions along [0, length] of blocks 1–2.5 long separated (and kept from both ends) by
+/// corridors 0.5–1 wide.
+std::vector<std::pair<double, double>> block_spans(std::mt19937_64& rng, double length) {
+  std::vector<std::pair<double, double>> spans;
+  double x = uniform(rng, 0.5, 1.0);
+  for (;;) {
+    const double block = uniform(rng, 1.0, 2.5);
+    if (x + block + 0.5 > length) break;
+    spans.emplace_back(x, x + block);
+    x += block + uniform(rng, 0.5, 1.0);
+  }
+  return spans;
+}
+
+/// RandomWorldOptions::narrow: a grid of rectangular blocks with corridors between them, a
+/// fifth of the blocks left out.
+std::vector<ab::Polygon> corridor_blocks(std::mt19937_64& rng, const RandomWorldOptions& o) {
+  std::vector<ab::Polygon> blocks;
+  const auto columns = block_spans(rng, o.width);
+  const auto rows = block_spans(rng, o.height);
+  for (const auto& [x0, x1] : columns) {
+    for (const auto& [y0, y1] : rows) {
+      if (!coin(rng, 0.2)) blocks.push_back(rectangle(x0, y0, x1, y1));
+    }
+  }
+  return blocks;
+}
+
 std::optional<ab::Workspace> try_random_world(std::mt19937_64& rng, const RandomWorldOptions& o) {
   ab::Workspace input;
   input.name = "random";
   input.boundary = rectangle(0, 0, o.width, o.height);
-  std::vector<Disc> discs;
-  const std::size_t holes = uniform_index(rng, 0, o.max_holes);
-  for (std::size_t i = 0; i < holes; ++i) {
-    if (auto d = place_hole(rng, o, discs)) {
-      discs.push_back(*d);
-      input.holes.push_back(convex_polygon_in(rng, *d));
+  if (o.narrow > 0 && coin(rng, o.narrow)) {
+    input.name = "narrow";
+    input.holes = corridor_blocks(rng, o);
+  } else {
+    std::vector<Disc> discs;
+    const std::size_t holes = uniform_index(rng, 0, o.max_holes);
+    for (std::size_t i = 0; i < holes; ++i) {
+      if (auto d = place_hole(rng, o, discs)) {
+        discs.push_back(*d);
+        input.holes.push_back(convex_polygon_in(rng, *d));
+      }
     }
   }
   const std::vector<Box> boxes = random_region_boxes(rng, o);
@@ -243,7 +280,9 @@ std::optional<pl::Task> satisfiable_task(std::mt19937_64& rng,
                                          const CampaignOptions& o, bool prefer_safety,
                                          std::size_t& draws) {
   for (draws = 1; draws <= o.formula_attempts; ++draws) {
-    const lo::Formula phi = draw_formula(rng, scene->triangulation.region_names(), o, prefer_safety);
+    const lo::Formula phi = o.formulas.empty()
+                                ? draw_formula(rng, scene->triangulation.region_names(), o, prefer_safety)
+                                : o.formulas[uniform_index(rng, 0, o.formulas.size() - 1)];
     if (phi.is_constant()) continue;
     try {
       pl::Task task(scene, phi);
@@ -257,8 +296,8 @@ std::optional<pl::Task> satisfiable_task(std::mt19937_64& rng,
 
 // ---- checks ----
 
-/// The controllers the execution used: in event-driven mode every crossing was made by the
-/// exit controller of its triangle towards the next, and terminal controllers ran in every
+/// The controllers the execution used: in event-driven and safe sampled mode every crossing
+/// was made by the exit controller of its triangle towards the next, and terminal controllers ran in every
 /// triangle where the robot halted or made a U-turn (a superset: the terminal controller of
 /// every triangle entered); in sampled mode crossings between samples may be made by a
 /// field acting outside its triangle, so the controllers are those of the initial plan.
@@ -321,6 +360,12 @@ void check_properties(CaseResult& r) {
                 " but continuous (right-continuous reading) " +
                 (r.continuous_entered ? "true" : "false"));
   }
+  if (r.mode == CaseMode::SafeSampled) {
+    if (!r.accepted) fail(r, "the safe sampled run did not complete the task (" + r.failure_note + ")");
+    if (r.missed_transitions != 0) fail(r, "the safe sampled run missed transitions");
+    if (!r.discrete) fail(r, "the observed word does not satisfy the formula");
+    if (!r.continuous_entered) fail(r, "the trajectory does not satisfy the formula (continuous)");
+  }
   if (r.mode == CaseMode::EventDriven) {
     if (!r.accepted) fail(r, "the event-driven run did not complete the task");
     if (!r.discrete) fail(r, "the observed word does not satisfy the formula");
@@ -328,7 +373,8 @@ void check_properties(CaseResult& r) {
   }
 }
 
-ab::Workspace draw_case_world(std::mt19937_64& rng, const CampaignOptions& o) {
+ab::Workspace draw_case_world(std::mt19937_64& rng, const CampaignOptions& o, std::uint64_t seed) {
+  if (!o.worlds.empty()) return o.worlds[seed % o.worlds.size()];
   std::optional<ab::Workspace> world;
   for (int attempt = 0; attempt < 20 && !world; ++attempt) world = try_random_world(rng, o.world);
   if (!world) throw std::runtime_error("no valid random world in 20 draws");
@@ -336,7 +382,7 @@ ab::Workspace draw_case_world(std::mt19937_64& rng, const CampaignOptions& o) {
 }
 
 void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions& o) {
-  const ab::Workspace w = draw_case_world(rng, o);
+  const ab::Workspace w = draw_case_world(rng, o, r.seed);
   r.regions = w.regions.size();
   r.holes = w.holes.size();
   std::shared_ptr<const pl::Scene> scene;
@@ -352,7 +398,7 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
 
   // Sampled cases favour tasks with a safety conjunct: what missed transitions can break.
   std::optional<pl::Task> task =
-      satisfiable_task(rng, scene, o, r.mode == CaseMode::Sampled, r.formula_draws);
+      satisfiable_task(rng, scene, o, r.mode != CaseMode::EventDriven, r.formula_draws);
   if (!task) {
     r.skipped = true;
     return;
@@ -360,13 +406,16 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
   r.formula = lo::to_string(task->formula());
 
   hy::ExecutionOptions execution;
-  execution.mode = r.mode == CaseMode::Sampled ? hy::SupervisionMode::Sampled
-                                               : hy::SupervisionMode::EventDriven;
-  execution.sample_dt = o.sample_dt;
+  const bool event_driven = r.mode == CaseMode::EventDriven;
+  execution.mode = event_driven ? hy::SupervisionMode::EventDriven : hy::SupervisionMode::Sampled;
+  execution.sampling = r.mode == CaseMode::SafeSampled ? hy::Sampling::Safe : hy::Sampling::Plain;
+  execution.sample_dt = r.sample_dt == 0 ? o.sample_dt : r.sample_dt;
   execution.max_time = 1e4;
   execution.max_replans = 500;
+  execution.progress_repeats = kProgressRepeats;
   hy::AdversaryOptions adversary;
   adversary.teleports = uniform_index(rng, 0, o.max_teleports);
+  if (r.mode == CaseMode::SafeSampled) adversary.teleports = 0;
   adversary.seed = r.seed;
   r.teleports = adversary.teleports;
   const hy::ExecutionResult run =
@@ -376,10 +425,11 @@ void run_checked_case(CaseResult& r, std::mt19937_64& rng, const CampaignOptions
   r.crossings = run.crossings;
   r.replans = run.trajectory.replans.size();
   r.missed_transitions = run.missed_transitions;
+  r.no_progress = run.no_progress;
+  if (!run.accepted) r.failure_note = one_line(run.stop_reason);
 
-  const bool event_driven = r.mode == CaseMode::EventDriven;
   const std::vector<ControllerUse> uses =
-      used_controllers(t, task->planner().plan(), run, event_driven);
+      used_controllers(t, task->planner().plan(), run, r.mode != CaseMode::Sampled);
   const CertificateReport report = check_controllers(t, w, uses, certificate_options(o, r.seed));
   r.controllers = uses.size();
   r.certified = report.ok();
@@ -428,8 +478,16 @@ std::vector<lo::Formula> safety_conjuncts(lo::Formula phi) {
 CaseResult run_case(std::uint64_t seed, const CampaignOptions& options) {
   CaseResult r;
   r.seed = seed;
-  r.mode = options.sampled_every != 0 && seed % options.sampled_every == 0 ? CaseMode::Sampled
-                                                                           : CaseMode::EventDriven;
+  r.mode = CaseMode::EventDriven;
+  if (options.sampled_every != 0) {
+    if (seed % options.sampled_every == 0) r.mode = CaseMode::Sampled;
+    if (options.safe_sampled && seed % options.sampled_every == 1) r.mode = CaseMode::SafeSampled;
+  }
+  if (r.mode != CaseMode::EventDriven) {
+    const std::vector<double>& dts = options.sample_dts;
+    r.sample_dt = dts.empty() ? options.sample_dt
+                              : dts[(seed / std::max<std::size_t>(options.sampled_every, 1)) % dts.size()];
+  }
   const auto start = Clock::now();
   std::mt19937_64 rng(seed);
   try {
@@ -443,7 +501,7 @@ CaseResult run_case(std::uint64_t seed, const CampaignOptions& options) {
 
 ab::Workspace case_world(std::uint64_t seed, const CampaignOptions& options) {
   std::mt19937_64 rng(seed);
-  return draw_case_world(rng, options);
+  return draw_case_world(rng, options, seed);
 }
 
 }  // namespace tlmp::verify
