@@ -55,6 +55,7 @@ constexpr std::string_view kUsage = R"(usage: campaign [options]
                      starting with # skipped) instead of at random
   --max-teleports K  the adversary jumps 0..K times (default 3)
   --no-numerical     skip the SUNDIALS confirmation of the controllers
+  --modes-csv FILE   write the per-mode-and-period rates there (CSV, for a chart)
   --quiet            no progress bar
   --merge FILES...   read the CSV files of shards and print their combined summary
   --dump-world SEED  print the world of that seed's case as a world file (to replay it)
@@ -71,6 +72,7 @@ struct Options {
   std::optional<std::uint64_t> dump_world;
   std::vector<std::string> world_files;
   std::string formula_file;
+  std::string modes_csv;
   ve::CampaignOptions campaign;
 };
 
@@ -155,6 +157,8 @@ Options parse_options(int argc, char** argv) {
       if (o.campaign.max_teleports > 100) usage_error("--max-teleports: at most 100");
     } else if (arg == "--no-numerical") {
       o.campaign.numerical_certificate = false;
+    } else if (arg == "--modes-csv") {
+      o.modes_csv = value();
     } else if (arg == "--quiet") {
       o.quiet = true;
     } else if (arg == "--dump-world") {
@@ -224,8 +228,17 @@ void progress(std::size_t done, std::size_t total, std::size_t failed, std::uint
   std::fflush(stderr);
 }
 
-int report(const std::vector<ve::CaseResult>& results, const std::string& title) {
+int report(const std::vector<ve::CaseResult>& results, const std::string& title,
+           const std::string& modes_csv) {
   const ca::CampaignSummary s = ca::summarize(results);
+  if (!modes_csv.empty()) {
+    std::ofstream out(modes_csv);
+    if (out) out << ca::mode_csv(s);
+    if (!out) {
+      std::cerr << "campaign: error: cannot write '" << modes_csv << "'\n";
+      return 2;
+    }
+  }
   std::cout << title << "\n\n" << ca::summary_table(s) << "\n" << ca::mode_table(s);
   if (!s.failed_seeds.empty()) {
     std::cout << "\nfailed seeds:";
@@ -250,7 +263,8 @@ int merge(const Options& o) {
     }
   }
   return report(all, "merged " + std::to_string(o.merge.size()) + " CSV files, " +
-                         std::to_string(all.size()) + " cases");
+                         std::to_string(all.size()) + " cases",
+                o.modes_csv);
 }
 
 }  // namespace
@@ -293,5 +307,6 @@ int main(int argc, char** argv) {
   if (bar) std::fputc('\n', stderr);
   return report(results, "campaign: seeds " + std::to_string(first) + ".." +
                              std::to_string(last == first ? first : last - 1) + " (shard " +
-                             std::to_string(o.shard) + "/" + std::to_string(o.shards) + ")");
+                             std::to_string(o.shard) + "/" + std::to_string(o.shards) + ")",
+                o.modes_csv);
 }

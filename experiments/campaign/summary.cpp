@@ -122,6 +122,10 @@ std::string percent(std::size_t part, std::size_t whole) {
   return out.str();
 }
 
+double share(std::size_t part, std::size_t whole) {
+  return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+}
+
 const char* mode_label(CaseMode mode) {
   switch (mode) {
     case CaseMode::Sampled: return "plain sampled";
@@ -153,6 +157,20 @@ std::string mode_table(const CampaignSummary& s) {
     ms.precision(1);
     ms << (m.ran ? 1000 * m.seconds / static_cast<double>(m.ran) : 0.0);
     out << m.failed << " | " << ms.str() << " |\n";
+  }
+  return out.str();
+}
+
+std::string mode_csv(const CampaignSummary& s) {
+  std::ostringstream out;
+  out << "mode,dt,runs,completed_percent,satisfied_percent,missed_percent,no_progress_percent,"
+         "unseen_safety_percent\n";
+  for (const auto& [key, m] : s.by_mode) {
+    const char* name = key.first == CaseMode::Sampled ? "plain" : key.first == CaseMode::SafeSampled ? "safe" : "event";
+    out << name << ',' << number(key.second) << ',' << m.ran << ',' << number(share(m.accepted, m.ran)) << ','
+        << number(share(m.continuous, m.ran)) << ',' << number(share(m.missed, m.ran)) << ','
+        << number(share(m.no_progress, m.ran)) << ',' << number(share(m.unseen_safety_violations, m.with_safety))
+        << '\n';
   }
   return out.str();
 }

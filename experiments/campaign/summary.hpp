@@ -49,5 +49,8 @@ std::string summary_table(const CampaignSummary& s);
 /// the continuous verdict, missed transitions, progress stops and the real (unseen) safety
 /// violations.
 std::string mode_table(const CampaignSummary& s);
+/// The per-mode counts as CSV (mode,dt,runs,completed_percent,satisfied_percent,
+/// missed_percent,no_progress_percent,unseen_safety_percent), for the campaign's chart.
+std::string mode_csv(const CampaignSummary& s);
 
 }  // namespace tlmp::campaign

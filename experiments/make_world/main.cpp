@@ -3,7 +3,9 @@
 // The world is a W × H rectangle with K square regions area1…areaK, an initial point and N
 // convex obstacles (holes) with a margin between any two of them and to the regions, the
 // initial point and the boundary, so that the free space is connected (a rectangle minus
-// disjoint convex sets in its interior) and every region lies wholly in it. The same seed gives
+// disjoint convex sets in its interior) and every region lies wholly in it. With --corridors
+// the obstacles are instead a grid of rectangular blocks separated by narrow corridors (many
+// small triangles), those near a region or the initial point left out. The same seed gives
 // the same file on every platform (the random numbers are drawn from std::mt19937_64 by hand,
 // not through the implementation-defined standard distributions). The world is validated with
 // make_workspace before it is written.
@@ -23,6 +25,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tlmp/abstraction/workspace.hpp"
@@ -40,6 +43,8 @@ constexpr std::string_view kUsage = R"(usage: make_world [options]
   --size W H        the boundary is the rectangle [0, W] x [0, H] (default 10 8)
   --regions K       number of square regions area1..areaK (default 4)
   --fill F          fraction of the area covered by obstacles, 0 < F <= 0.5 (default 0.2)
+  --corridors       obstacles: a grid of rectangular blocks 1-2.5 wide with corridors 0.5-1
+                    wide between them and the walls (--obstacles and --fill unused)
   --max-area A      write "mesh": {"max_area": A} (about 1.25 x free area / A triangles)
   --min-angle D     write "mesh": {"min_angle": D} (0 <= D <= 20.7)
   --name NAME       the world's name (default random)
@@ -54,6 +59,7 @@ struct Options {
   double height = 8;
   std::size_t regions = 4;
   double fill = 0.2;
+  bool corridors = false;
   std::optional<double> max_area;
   std::optional<double> min_angle;
   std::string name = "random";
@@ -98,6 +104,8 @@ Options parse_options(int argc, char** argv) {
       o.regions = parse_number<std::size_t>(flag, next(flag));
     } else if (flag == "--fill") {
       o.fill = parse_number<double>(flag, next(flag));
+    } else if (flag == "--corridors") {
+      o.corridors = true;
     } else if (flag == "--max-area") {
       o.max_area = parse_number<double>(flag, next(flag));
     } else if (flag == "--min-angle") {
@@ -321,6 +329,43 @@ void write_world(std::ostream& out, const Workspace& w) {
   out << "\n}\n";
 }
 
+/// Spans along [0, length] of blocks 1–2.5 long between corridors 0.5–1 wide (also at both ends).
+std::vector<std::pair<double, double>> block_spans(double length, Random& random) {
+  std::vector<std::pair<double, double>> spans;
+  double x = random.uniform(0.5, 1.0);
+  for (;;) {
+    const double block = random.uniform(1.0, 2.5);
+    if (x + block + 0.5 > length) break;
+    spans.emplace_back(x, x + block);
+    x += block + random.uniform(0.5, 1.0);
+  }
+  return spans;
+}
+
+/// --corridors: the grid of blocks, without those within a corridor's width (0.5) of a region
+/// or the initial point, so that both lie in the free space and stay connected to it.
+std::vector<Polygon> place_blocks(const Options& o, const std::vector<Region>& regions, const Point& initial,
+                                  Random& random) {
+  constexpr double kClearance = 0.5;
+  const auto columns = block_spans(o.width, random);
+  const auto rows = block_spans(o.height, random);
+  std::vector<Polygon> holes;
+  for (const auto& [x0, x1] : columns) {
+    for (const auto& [y0, y1] : rows) {
+      const Polygon block = {{round6(x0), round6(y0)}, {round6(x1), round6(y0)}, {round6(x1), round6(y1)},
+                             {round6(x0), round6(y1)}};
+      const bool near_region = std::any_of(regions.begin(), regions.end(), [&](const Region& r) {
+        // The boxes' gap: the larger of the gaps along x and y.
+        const double gap = std::max({r.polygon[0].x() - x1, x0 - r.polygon[2].x(), r.polygon[0].y() - y1,
+                                     y0 - r.polygon[2].y()});
+        return gap < kClearance;
+      });
+      if (!near_region && distance_to_box(initial, block) >= kClearance) holes.push_back(block);
+    }
+  }
+  return holes;
+}
+
 Workspace generate(const Options& o) {
   Random random(o.seed);
   Workspace w;
@@ -328,7 +373,8 @@ Workspace generate(const Options& o) {
   w.boundary = {{0, 0}, {round6(o.width), 0}, {round6(o.width), round6(o.height)}, {0, round6(o.height)}};
   w.regions = place_regions(o, random);
   w.initial = place_initial(o, w.regions, random);
-  w.holes = place_obstacles(o, w.regions, *w.initial, random);
+  w.holes = o.corridors ? place_blocks(o, w.regions, *w.initial, random)
+                        : place_obstacles(o, w.regions, *w.initial, random);
   w.mesh.max_area = o.max_area;
   if (o.min_angle) w.mesh.min_angle = *o.min_angle;
   return w;
