@@ -170,6 +170,9 @@ json summary_json(const SimulateArgs& args, const pl::Task& task, const Settings
   j["missed_transitions"] = r->missed_transitions;
   j["min_speed_factor"] = r->min_speed_factor;
   j["no_progress"] = r->no_progress;
+  j["simulator"] = {{"steps", r->simulator_stats.steps},
+                    {"rhs_evaluations", r->simulator_stats.rhs_evaluations},
+                    {"root_evaluations", r->simulator_stats.root_evaluations}};
   j["laps"] = r->laps_completed;
   j["laps_requested"] = s.execution.laps;
   j["halts"] = plan.halts;

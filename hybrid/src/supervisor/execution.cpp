@@ -92,7 +92,7 @@ void Execution::loop() {
       return;
     }
     const double t_teleport = teleport_pending() ? adversary_.next_time() : kInfinity;
-    const double t_sample = event_driven_ ? kInfinity : samples_.next_sample_time(options_.sample_dt);
+    const double t_sample = sample_time();
     if (resting_) {
       // Halted at the goal, or stopped: nothing moves until the next event.
       const double t_next = std::min({t_teleport, t_sample, options_.max_time});
@@ -127,6 +127,19 @@ double Execution::progress_budget(const pl::Plan& plan) {
     duration += static_cast<double>(plan.prefix.size() + plan.cycle.size()) * options_.sample_dt;
   }
   return static_cast<double>(options_.progress_repeats) * duration;
+}
+
+/// The next sample instant the loop must stop at. Safe sampling skips the instants at which
+/// the robot is still moving in its step's triangle: such a sample shows the supervisor
+/// nothing new (T(x) is the triangle it last saw), so the step runs on to its crossing without
+/// restarting the integrator, as in the event-driven mode.
+double Execution::sample_time() {
+  if (event_driven_) return kInfinity;
+  if (safe_sampling()) {
+    if (q_ == active_.triangle && q_ == seen_ && !resting_) return kInfinity;
+    samples_.catch_up(t_, options_.sample_dt);
+  }
+  return samples_.next_sample_time(options_.sample_dt);
 }
 
 bool Execution::goal_reached() const {

@@ -55,10 +55,12 @@ class Execution {
   void loop();
   bool goal_reached() const;
   double progress_budget(const planning::Plan& plan);
+  double sample_time();
   void stop(std::string reason);
 
   // monitoring.cpp: the active controller and its events.
   void simulate_until(double t_end);
+  void hold_in_successor(double t_end);
   AffineField saturated_hold(const AffineField& field, const Point& x) const;
   void come_to_rest(bool halted);
   void rest_until(double t_next);

@@ -2,6 +2,7 @@
 // up to the next event, and the events due at an instant — the end of a U-turn phase, a
 // teleport, a sample instant, the controller's time bound — are handled; see execution.hpp.
 #include <algorithm>
+#include <cmath>
 
 #include "execution.hpp"
 
@@ -17,13 +18,10 @@ void Execution::simulate_until(double t_end) {
   AffineField field = active_.field;
   bool stop_at_crossing = true;
   if (safe_sampling() && q_ != active_.triangle) {
-    // Safe sampling: beyond its triangle the step's field is the terminal field of the
-    // triangle the robot is in (the planned successor), which keeps it there until the next
-    // sample shows it to the supervisor (docs/hybrid.md, "Safe sampled supervision").
-    field = controllers_.terminal_controller(q_).field;
-    field.F *= speed_;
-    field.g *= speed_;
-  } else if (!event_driven_ && q_ != active_.triangle) {
+    hold_in_successor(t_end);
+    return;
+  }
+  if (!event_driven_ && q_ != active_.triangle) {
     field = saturated_hold(active_.field, x_);
     t_end = std::min(t_end, t_ + options_.simulator.output_dt);
     stop_at_crossing = false;
@@ -56,6 +54,26 @@ void Execution::simulate_until(double t_end) {
       handle_instant();
       return;
   }
+}
+
+/// Safe sampling: beyond its triangle the step's field is the terminal field u = k (c − x) of
+/// the triangle the robot is in (the planned successor), which keeps it there until the next
+/// sample shows it to the supervisor (docs/hybrid.md, "Safe sampled supervision"). The flow is
+/// known in closed form, x(t) = c + (x − c) e^{−k s (t − t0)} (s the speed factor), so it is
+/// written out at output_dt instead of integrated; it stays in the triangle (a convex
+/// combination of x and c) and crosses nothing.
+void Execution::hold_in_successor(double t_end) {
+  const TerminalController& hold = controllers_.terminal_controller(q_);
+  const double rate = hold.gain * speed_;
+  const Point x0 = x_;
+  const double t0 = t_;
+  const double dt = options_.simulator.output_dt;
+  const auto at = [&](double t) -> Point { return hold.centroid + (x0 - hold.centroid) * std::exp(-rate * (t - t0)); };
+  for (double t = t0 + dt; t < t_end; t += dt) record_->rest(t, at(t));
+  t_ = t_end;
+  x_ = at(t_end);
+  record_->rest(t_, x_);
+  handle_instant();
 }
 
 /// The constant field u(x) saturated at u_max.
@@ -93,6 +111,7 @@ void Execution::handle_instant() {
   }
   while (!done_ && teleport_pending() && reached(t_, adversary_.next_time())) teleport();
   if (done_) return;
+  if (safe_sampling()) samples_.catch_up(t_, options_.sample_dt);
   if (!event_driven_ && reached(t_, samples_.next_sample_time(options_.sample_dt))) {
     supervise_sample();
     if (done_) return;

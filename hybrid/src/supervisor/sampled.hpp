@@ -3,6 +3,8 @@
 // so it counts the transitions it did not see and names the divergence it sees at a sample.
 
 #include <cstddef>
+#include <algorithm>
+#include <cmath>
 
 namespace tlmp::hybrid::detail {
 
@@ -18,6 +20,10 @@ class SampleCounter {
  public:
   /// The time of the next sample instant, for an interval of dt.
   double next_sample_time(double dt) const { return static_cast<double>(index_ + 1) * dt; }
+  /// Moves the clock past the sample instants before t that were not taken (safe sampling
+  /// does not stop at instants that can show nothing new), so that the next one is the first
+  /// at or after t.
+  void catch_up(double t, double dt);
   void count_crossing() {
     ++unseen_;
     ++crossings_;
