@@ -3,8 +3,9 @@
 // bar on standard error, one CSV row per case (csv.hpp), and the summary table (summary.hpp)
 // (docs/verify.md).
 //
-//   campaign --cases 1000 [--seed0 1] [--shard K/N] [--csv FILE] [--sample-dt DT]
-//            [--sampled-every K] [--max-teleports K] [--no-numerical] [--quiet]
+//   campaign --cases 1000 [--seed0 1] [--shard K/N] [--csv FILE] [--sample-dt DT[,DT...]]
+//            [--sampled-every K] [--safe-sampled] [--narrow P] [--world FILE]...
+//            [--formulas FILE] [--max-teleports K] [--no-numerical] [--quiet]
 //   campaign --merge A.csv B.csv …
 //
 // Exit status: 0 when every case passed its properties, 1 when some failed (their seeds are
@@ -23,12 +24,14 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "csv.hpp"
 #include "shards.hpp"
 #include "summary.hpp"
 #include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/logic/parse.hpp"
 #include "tlmp/verify/campaign.hpp"
 
 namespace {
@@ -41,10 +44,18 @@ constexpr std::string_view kUsage = R"(usage: campaign [options]
   --seed0 S          the first seed (default 1); the campaign is seeds S .. S+N-1
   --shard K/N        run only the K-th of N disjoint parts of the seed range (1 <= K <= N)
   --csv FILE         write one CSV row per case there (default: none)
-  --sample-dt DT     supervision interval of the sampled cases (default 0.5)
+  --sample-dt DT[,DT...]  supervision interval of the sampled cases (default 0.5); with a
+                     list, the sampled cases cycle through the periods
   --sampled-every K  every K-th seed is a sampled case, 0 for none (default 4)
+  --safe-sampled     the seeds after them (seed % K == 1) are safe sampled cases, without teleports
+  --narrow P         a random world is a corridor world with probability P (default 0)
+  --world FILE       run on this world instead of random ones (repeatable: seed s uses
+                     world s mod the number given)
+  --formulas FILE    draw the formulas from FILE (one per line; blank lines and lines
+                     starting with # skipped) instead of at random
   --max-teleports K  the adversary jumps 0..K times (default 3)
   --no-numerical     skip the SUNDIALS confirmation of the controllers
+  --modes-csv FILE   write the per-mode-and-period rates there (CSV, for a chart)
   --quiet            no progress bar
   --merge FILES...   read the CSV files of shards and print their combined summary
   --dump-world SEED  print the world of that seed's case as a world file (to replay it)
@@ -59,6 +70,9 @@ struct Options {
   bool quiet = false;
   std::vector<std::string> merge;
   std::optional<std::uint64_t> dump_world;
+  std::vector<std::string> world_files;
+  std::string formula_file;
+  std::string modes_csv;
   ve::CampaignOptions campaign;
 };
 
@@ -121,7 +135,21 @@ Options parse_options(int argc, char** argv) {
     } else if (arg == "--csv") {
       o.csv = value();
     } else if (arg == "--sample-dt") {
-      o.campaign.sample_dt = parse_positive(arg, value());
+      o.campaign.sample_dts.clear();
+      std::stringstream list(value());
+      for (std::string item; std::getline(list, item, ',');) o.campaign.sample_dts.push_back(parse_positive(arg, item));
+      if (o.campaign.sample_dts.empty()) usage_error("--sample-dt needs a period");
+      o.campaign.sample_dt = o.campaign.sample_dts.front();
+      if (o.campaign.sample_dts.size() == 1) o.campaign.sample_dts.clear();
+    } else if (arg == "--safe-sampled") {
+      o.campaign.safe_sampled = true;
+    } else if (arg == "--narrow") {
+      o.campaign.world.narrow = parse_positive(arg, value());
+      if (o.campaign.world.narrow > 1) usage_error("--narrow: a probability, at most 1");
+    } else if (arg == "--world") {
+      o.world_files.push_back(value());
+    } else if (arg == "--formulas") {
+      o.formula_file = value();
     } else if (arg == "--sampled-every") {
       o.campaign.sampled_every = parse_whole<std::size_t>(arg, value());
     } else if (arg == "--max-teleports") {
@@ -129,6 +157,8 @@ Options parse_options(int argc, char** argv) {
       if (o.campaign.max_teleports > 100) usage_error("--max-teleports: at most 100");
     } else if (arg == "--no-numerical") {
       o.campaign.numerical_certificate = false;
+    } else if (arg == "--modes-csv") {
+      o.modes_csv = value();
     } else if (arg == "--quiet") {
       o.quiet = true;
     } else if (arg == "--dump-world") {
@@ -142,6 +172,38 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.seed0 > UINT64_MAX - o.cases) usage_error("--seed0 + --cases overflows 64 bits");
   return o;
+}
+
+[[noreturn]] void input_error(const std::string& message) {
+  std::cerr << "campaign: error: " << message << "\n";
+  std::exit(2);
+}
+
+/// --world FILE... and --formulas FILE: the researcher's own material replaces the draws.
+void load_material(Options& o) {
+  for (const std::string& file : o.world_files) {
+    try {
+      o.campaign.worlds.push_back(tlmp::abstraction::load_world(file));
+    } catch (const std::exception& e) {
+      input_error(e.what());
+    }
+  }
+  if (o.formula_file.empty()) return;
+  std::ifstream in(o.formula_file);
+  if (!in) input_error("cannot read '" + o.formula_file + "'");
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::size_t start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') continue;
+    const tlmp::logic::ParseResult parsed = tlmp::logic::parse_formula(line);
+    if (const auto* error = std::get_if<tlmp::logic::ParseError>(&parsed)) {
+      tlmp::logic::ParseError at_line = *error;
+      at_line.line = number;
+      input_error(at_line.to_string(o.formula_file));
+    }
+    o.campaign.formulas.push_back(std::get<tlmp::logic::Formula>(parsed));
+  }
+  if (o.campaign.formulas.empty()) input_error(o.formula_file + ": no formula in the file");
 }
 
 std::string read_file(const std::string& path) {
@@ -166,9 +228,18 @@ void progress(std::size_t done, std::size_t total, std::size_t failed, std::uint
   std::fflush(stderr);
 }
 
-int report(const std::vector<ve::CaseResult>& results, const std::string& title) {
+int report(const std::vector<ve::CaseResult>& results, const std::string& title,
+           const std::string& modes_csv) {
   const ca::CampaignSummary s = ca::summarize(results);
-  std::cout << title << "\n\n" << ca::summary_table(s);
+  if (!modes_csv.empty()) {
+    std::ofstream out(modes_csv);
+    if (out) out << ca::mode_csv(s);
+    if (!out) {
+      std::cerr << "campaign: error: cannot write '" << modes_csv << "'\n";
+      return 2;
+    }
+  }
+  std::cout << title << "\n\n" << ca::summary_table(s) << "\n" << ca::mode_table(s);
   if (!s.failed_seeds.empty()) {
     std::cout << "\nfailed seeds:";
     for (std::uint64_t seed : s.failed_seeds) std::cout << ' ' << seed;
@@ -192,13 +263,15 @@ int merge(const Options& o) {
     }
   }
   return report(all, "merged " + std::to_string(o.merge.size()) + " CSV files, " +
-                         std::to_string(all.size()) + " cases");
+                         std::to_string(all.size()) + " cases",
+                o.modes_csv);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  Options o = parse_options(argc, argv);
+  load_material(o);
   if (!o.merge.empty()) return merge(o);
   if (o.dump_world) {
     std::cout << tlmp::abstraction::world_to_json(ve::case_world(*o.dump_world, o.campaign));
@@ -234,5 +307,6 @@ int main(int argc, char** argv) {
   if (bar) std::fputc('\n', stderr);
   return report(results, "campaign: seeds " + std::to_string(first) + ".." +
                              std::to_string(last == first ? first : last - 1) + " (shard " +
-                             std::to_string(o.shard) + "/" + std::to_string(o.shards) + ")");
+                             std::to_string(o.shard) + "/" + std::to_string(o.shards) + ")",
+                o.modes_csv);
 }

@@ -17,6 +17,7 @@ using Clock = std::chrono::steady_clock;
 Execution::Execution(const ab::Triangulation& t, const au::Buchi& b, const pl::Planner& planner,
                      const Point& x0, const ExecutionOptions& options, bool supervised)
     : tri_(t),
+      buchi_(b),
       planner_(planner),
       options_(options),
       supervised_(supervised),
@@ -56,6 +57,7 @@ ExecutionResult Execution::run() {
                                   " (plan from the same start point)");
     }
     cursor_.emplace(plan);
+    progress_budget_ = progress_budget(plan);
     note_cycle_entry();
     start_step();
     loop();
@@ -79,12 +81,18 @@ void Execution::loop() {
                                  : std::to_string(result.laps_completed) + " laps completed");
       return;
     }
+    if (t_ - last_progress_ > progress_budget_ && !goal_reached()) {
+      record_->result().no_progress = true;
+      stop("no progress: no lap completed and the goal not reached in " + describe_time(t_ - last_progress_) +
+           " s, " + std::to_string(options_.progress_repeats) + " times the plan's duration estimate");
+      return;
+    }
     if (reached(t_, options_.max_time)) {
       stop("max_time reached (" + describe_time(options_.max_time) + " s)");
       return;
     }
     const double t_teleport = teleport_pending() ? adversary_.next_time() : kInfinity;
-    const double t_sample = event_driven_ ? kInfinity : samples_.next_sample_time(options_.sample_dt);
+    const double t_sample = sample_time();
     if (resting_) {
       // Halted at the goal, or stopped: nothing moves until the next event.
       const double t_next = std::min({t_teleport, t_sample, options_.max_time});
@@ -107,6 +115,31 @@ void Execution::loop() {
     }
     simulate_until(t_end);
   }
+}
+
+/// ExecutionOptions::progress_repeats: the time a lap of the plan (or the halting plan) may
+/// take — progress_repeats times its exit-time bounds, plus a sample period per step when
+/// sampled (a step of safe sampling lasts until the sample after its crossing).
+double Execution::progress_budget(const pl::Plan& plan) {
+  if (options_.progress_repeats == 0 || !supervised_) return kInfinity;
+  double duration = planned_duration(controllers_, plan, 1);
+  if (!event_driven_) {
+    duration += static_cast<double>(plan.prefix.size() + plan.cycle.size()) * options_.sample_dt;
+  }
+  return static_cast<double>(options_.progress_repeats) * duration;
+}
+
+/// The next sample instant the loop must stop at. Safe sampling skips the instants at which
+/// the robot is still moving in its step's triangle: such a sample shows the supervisor
+/// nothing new (T(x) is the triangle it last saw), so the step runs on to its crossing without
+/// restarting the integrator, as in the event-driven mode.
+double Execution::sample_time() {
+  if (event_driven_) return kInfinity;
+  if (safe_sampling()) {
+    if (q_ == active_.triangle && q_ == seen_ && !resting_) return kInfinity;
+    samples_.catch_up(t_, options_.sample_dt);
+  }
+  return samples_.next_sample_time(options_.sample_dt);
 }
 
 bool Execution::goal_reached() const {
