@@ -369,6 +369,70 @@ bool accepts(const Buchi& a, const logic::LassoWord& w) {
   return find_accepting_lasso(product).has_value();
 }
 
+bool is_empty(const Tgba& a) {
+  CsrGraph g;
+  for (std::size_t s = 0; s < a.num_states(); ++s) {
+    for (const Edge& e : a.out(state_id(s))) g.targets.push_back(e.to.value());
+    g.offsets.push_back(static_cast<std::uint32_t>(g.targets.size()));
+  }
+  std::vector<std::uint32_t> initial;
+  for (StateId s : a.initial_states()) initial.push_back(s.value());
+  const std::vector<bool> reachable = reachable_from(g, initial);
+  const Sccs sccs = strongly_connected_components(g);
+  const std::uint64_t all =
+      a.num_sets() >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << a.num_sets()) - 1;
+  // An accepting run eventually stays in one SCC and takes every set's edges in it infinitely
+  // often; conversely such an SCC is a cycle through one edge of each set.
+  std::vector<std::uint64_t> marks_inside(sccs.count, 0);
+  for (std::size_t s = 0; s < a.num_states(); ++s) {
+    if (!reachable[s]) continue;
+    for (const Edge& e : a.out(state_id(s))) {
+      if (sccs.component[e.to.index()] == sccs.component[s]) {
+        marks_inside[sccs.component[s]] |= e.marks | (std::uint64_t{1} << 63);
+      }
+    }
+  }
+  return std::none_of(marks_inside.begin(), marks_inside.end(), [&](std::uint64_t m) {
+    return (m >> 63 & 1) != 0 && (m & all) == all;
+  });
+}
+
+Buchi degeneralize(const Tgba& a) {
+  const unsigned k = a.num_sets();
+  Buchi b(a.propositions());
+  b.name = a.name;
+  // Key (q, i) = q * (k + 1) + i; level k is the accepting copy, whose successors start again
+  // from level 0.
+  std::unordered_map<std::uint64_t, std::uint32_t> id;
+  std::vector<std::uint64_t> queue;
+  auto state_of = [&](std::uint64_t key) {
+    auto [it, fresh] = id.emplace(key, 0);
+    if (fresh) {
+      if (id.size() > kMaxDegeneralizedStates) {
+        throw std::length_error("degeneralize: more than " +
+                                std::to_string(kMaxDegeneralizedStates) + " states");
+      }
+      it->second = b.add_state(k == 0 || key % (k + 1) == k).value();
+      queue.push_back(key);
+    }
+    return StateId(it->second);
+  };
+  for (StateId q : a.initial_states()) b.add_initial(state_of(std::uint64_t{q.value()} * (k + 1)));
+  for (std::size_t next = 0; next < queue.size(); ++next) {
+    const std::uint64_t key = queue[next];
+    const StateId from = StateId(id.at(key));
+    const std::uint64_t q = key / (k + 1);
+    const unsigned level = key % (k + 1) == k ? 0 : static_cast<unsigned>(key % (k + 1));
+    for (const Edge& e : a.out(state_id(q))) {
+      unsigned to_level = level;
+      while (to_level < k && (e.marks >> to_level & 1) != 0) ++to_level;
+      if (k == 0) to_level = 0;
+      b.add_edge(from, state_of(std::uint64_t{e.to.value()} * (k + 1) + to_level), e.guard);
+    }
+  }
+  return b;
+}
+
 std::optional<logic::LassoWord> intersection_witness(const Buchi& a, const Buchi& b) {
   const std::vector<std::string> propositions = union_of_propositions(a, b);
   const Buchi a2 = with_propositions(a, propositions);

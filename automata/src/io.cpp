@@ -211,4 +211,16 @@ ReadResult read_automaton(std::string_view text) {
   return read_never_claim(text);
 }
 
+ReadStreamResult read_automata(std::string_view text) {
+  std::size_t start = 0;
+  try {
+    start = detail::skip_blanks(text, 0, true);
+  } catch (const detail::ReadFailure&) {
+  }
+  if (text.substr(start).starts_with("HOA:")) return read_hoa_stream(text);
+  ReadResult one = read_never_claim(text);
+  if (auto* error = std::get_if<logic::ParseError>(&one)) return *error;
+  return std::vector<Buchi>{std::move(std::get<Buchi>(one))};
+}
+
 }  // namespace tlmp::automata

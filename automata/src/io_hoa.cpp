@@ -2,12 +2,15 @@
 //
 // The reader follows the format's token grammar (white space and newlines are only separators,
 // `/* */` comments nest) and accepts what Spot's `ltl2tgba -B`, `ltl2tgba` and `autfilt` print:
-// state- or transition-based Büchi acceptance, all-accepting automata, explicit labels.
+// state- or transition-based Büchi and generalised Büchi acceptance, all-accepting automata,
+// explicit and implicit labels, aliases, and streams of automata one after the other.
 
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <unordered_set>
@@ -16,6 +19,7 @@
 
 #include "guards.hpp"
 #include "io_text.hpp"
+#include "tlmp/automata/emptiness.hpp"
 #include "tlmp/automata/io.hpp"
 
 namespace tlmp::automata {
@@ -90,7 +94,7 @@ std::string describe_byte(char c) {
 /// HOA's tokens (format section "Common Tokens"). `--ABORT--` is an error as soon as it is read.
 class Lexer {
  public:
-  explicit Lexer(std::string_view text) : text_(text) {}
+  Lexer(std::string_view text, std::size_t start) : text_(text), pos_(start) {}
 
   const Token& peek() {
     if (!peeked_) peeked_ = lex();
@@ -218,18 +222,34 @@ class Lexer {
 
 // ---------------------------------------------------------------- reader
 
-/// The acceptance conditions tlmp reads: Inf of one set (Büchi), t (all), f (none).
+/// The acceptance conditions tlmp reads: a conjunction of Inf of sets (one: Büchi, several:
+/// generalised Büchi), t (all), f (none).
 struct Acceptance {
   enum class Kind { All, None, Inf } kind = Kind::All;
-  std::uint32_t set = 0;       ///< for Inf
-  std::uint32_t num_sets = 0;  ///< the INT of `Acceptance:`
+  std::vector<std::uint32_t> sets;  ///< for Inf: the sets that must be visited, in order
+  std::uint32_t num_sets = 0;       ///< the INT of `Acceptance:`
+
+  /// Bit j of the result: the mark carries the j-th set of the condition.
+  std::uint64_t conjuncts_of(std::uint32_t set) const {
+    std::uint64_t bits = 0;
+    for (std::size_t j = 0; j < sets.size(); ++j) {
+      if (sets[j] == set) bits |= std::uint64_t{1} << j;
+    }
+    return bits;
+  }
 };
+
+/// Generalised Büchi conditions may name at most this many sets (one bit each in Edge::marks).
+constexpr std::size_t kMaxConjuncts = 64;
+
+/// Implicit labels enumerate the 2^|AP| letters, one edge each: at most this many propositions.
+constexpr std::size_t kMaxImplicitPropositions = 16;
 
 struct RawEdge {
   std::uint32_t from;
   std::uint32_t to;
   std::vector<Cube> cubes;
-  bool marked;  ///< carries the Inf set itself (not through its source state)
+  std::uint64_t marks;  ///< the condition's sets the edge carries itself (bit j: sets[j])
 };
 
 /// Deeper parentheses in a label are an error: the recursion is bounded, and so is the depth of
@@ -242,17 +262,16 @@ std::string plural(std::size_t n, std::string_view word) {
 
 class HoaReader {
  public:
-  explicit HoaReader(std::string_view text) : text_(text), lex_(text) {}
+  HoaReader(std::string_view text, std::size_t start) : text_(text), lex_(text, start) {}
 
+  /// Reads one automaton from `start`; end() is then the offset after its `--END--` and blanks.
   Buchi read() {
     read_header();
     read_body();
-    const std::size_t after = lex_.rest();
-    if (after < text_.size()) {
-      throw ReadFailure{after, "text after '--END--' (read_hoa reads a single automaton)"};
-    }
+    end_ = lex_.rest();
     return build();
   }
+  std::size_t end() const { return end_; }
 
  private:
   // ---- header ----
@@ -280,6 +299,15 @@ class HoaReader {
         throw ReadFailure{t.begin, "expected a header item (NAME:) or '--BODY--'"};
       }
       read_header_item(t);
+    }
+    if (acceptance_failure_) {
+      ReadFailure failure = *acceptance_failure_;
+      if (!acc_name_.empty()) failure.message += " (acc-name: " + acc_name_ + ")";
+      failure.message +=
+          "; tlmp reads Büchi ('Acceptance: 1 Inf(0)'), generalised Büchi ('Acceptance: 2 "
+          "Inf(0)&Inf(1)'), state- or transition-based, and all-accepting ('Acceptance: 0 t') "
+          "automata (autfilt --gba converts others when it can)";
+      throw failure;
     }
     if (!acceptance_)
       throw ReadFailure{body_offset_, "missing 'Acceptance:' header (HOA requires one)"};
@@ -312,9 +340,7 @@ class HoaReader {
       once(acceptance_seen_, t);
       read_acceptance();
     } else if (name == "Alias") {
-      throw ReadFailure{t.begin,
-                        "aliases ('Alias: @name …') are not supported; write labels over "
-                        "proposition numbers (autfilt prints them without aliases)"};
+      read_alias();
     } else if (name == "HOA") {
       throw ReadFailure{t.begin, "'HOA:' may only appear once, at the start"};
     } else if (name == "State") {
@@ -322,6 +348,12 @@ class HoaReader {
     } else if (name == "name") {
       if (lex_.peek().kind == TokenKind::String) name_ = lex_.next().text;
       skip_values();
+    } else if (name == "acc-name") {
+      while (!lex_.peek().ends_values()) {
+        Token v = lex_.next();
+        if (!acc_name_.empty()) acc_name_ += ' ';
+        acc_name_ += v.kind == TokenKind::Integer ? std::to_string(v.value) : v.text;
+      }
     } else if (name[0] >= 'A' && name[0] <= 'Z') {
       // HOA: header items starting with an upper-case letter change the automaton's meaning.
       throw ReadFailure{t.begin, "unsupported header '" + name +
@@ -379,41 +411,89 @@ class HoaReader {
     while (!lex_.peek().ends_values()) cond.push_back(lex_.next());
     if (cond.empty())
       throw ReadFailure{lex_.peek().begin, "missing acceptance condition after 'Acceptance: N'"};
-    const std::size_t begin = cond.front().begin;
-    const std::size_t end = cond.back().end;
-    // Outer parentheses do not change the condition.
-    std::size_t lo = 0;
-    std::size_t hi = cond.size();
-    while (hi - lo >= 2 && cond[lo].is_symbol('(') && cond[hi - 1].is_symbol(')')) {
-      ++lo;
-      --hi;
-    }
     Acceptance acc;
     acc.num_sets = n.value;
-    auto is_word = [&](std::size_t i, std::string_view w) {
-      return cond[i].kind == TokenKind::Identifier && cond[i].text == w;
-    };
-    if (hi - lo == 1 && is_word(lo, "t")) {
-      acc.kind = Acceptance::Kind::All;
-    } else if (hi - lo == 1 && is_word(lo, "f")) {
+    std::size_t pos = 0;
+    std::optional<std::string> refused;
+    if (cond.size() == 1 && cond[0].kind == TokenKind::Identifier && cond[0].text == "f") {
       acc.kind = Acceptance::Kind::None;
-    } else if (hi - lo == 4 && is_word(lo, "Inf") && cond[lo + 1].is_symbol('(') &&
-               cond[lo + 2].kind == TokenKind::Integer && cond[lo + 3].is_symbol(')')) {
-      acc.kind = Acceptance::Kind::Inf;
-      acc.set = cond[lo + 2].value;
-      if (acc.set >= acc.num_sets) {
-        throw ReadFailure{cond[lo + 2].begin, "acceptance set " + std::to_string(acc.set) +
-                                                  " is not declared (Acceptance: declares " +
-                                                  plural(acc.num_sets, "set") + ")"};
-      }
     } else {
-      throw ReadFailure{begin,
-                        "unsupported acceptance condition " +
-                            detail::quoted_excerpt(text_.substr(begin, end - begin)) +
-                            ": tlmp reads Büchi ('Acceptance: 1 Inf(0)', state- or "
-                            "transition-based) and all-accepting ('Acceptance: 0 t') automata"};
+      refused = conjunction_of_inf(cond, pos, acc);
+      if (!refused && pos != cond.size()) refused = "'" + cond[pos].text + "' in it";
+      acc.kind = acc.sets.empty() ? Acceptance::Kind::All : Acceptance::Kind::Inf;
+    }
+    if (refused) {
+      // Deferred to the end of the header, where `acc-name:` (which may follow) names it.
+      const std::size_t begin = cond.front().begin;
+      const std::size_t end = cond.back().end;
+      acceptance_failure_ = ReadFailure{
+          begin, "unsupported acceptance condition " +
+                     detail::quoted_excerpt(text_.substr(begin, end - begin)) + ": " + *refused};
+      return;
+    }
+    for (std::size_t j = 0; j < acc.sets.size(); ++j) {
+      if (acc.sets[j] >= acc.num_sets) {
+        throw ReadFailure{set_offsets_[j], "acceptance set " + std::to_string(acc.sets[j]) +
+                                               " is not declared (Acceptance: declares " +
+                                               plural(acc.num_sets, "set") + ")"};
+      }
+    }
+    if (acc.sets.size() > kMaxConjuncts) {
+      throw ReadFailure{cond.front().begin, "the acceptance condition names more than " +
+                                                std::to_string(kMaxConjuncts) + " sets"};
     }
     acceptance_ = acc;
+  }
+
+  /// conj ::= atom ('&' atom)*, atom ::= 'Inf' '(' INT ')' | 't' | '(' conj ')'. Returns why
+  /// the condition is not a conjunction of Inf (Fin, '|', complemented sets), or nothing.
+  std::optional<std::string> conjunction_of_inf(const std::vector<Token>& cond, std::size_t& pos,
+                                                Acceptance& acc) {
+    while (true) {
+      if (pos >= cond.size()) return "it ends early";
+      const Token& t = cond[pos];
+      if (t.is_symbol('(')) {
+        ++pos;
+        if (auto why = conjunction_of_inf(cond, pos, acc)) return why;
+        if (pos >= cond.size() || !cond[pos].is_symbol(')')) return "unbalanced parentheses";
+        ++pos;
+      } else if (t.kind == TokenKind::Identifier && t.text == "t") {
+        ++pos;
+      } else if (t.kind == TokenKind::Identifier && t.text == "Inf") {
+        if (pos + 3 >= cond.size()) return "it ends early";
+        if (!cond[pos + 1].is_symbol('(')) return "expected '(' after Inf";
+        if (cond[pos + 2].is_symbol('!')) return "Inf(!n), a complemented set";
+        if (cond[pos + 2].kind != TokenKind::Integer || !cond[pos + 3].is_symbol(')'))
+          return "expected Inf(n)";
+        if (std::find(acc.sets.begin(), acc.sets.end(), cond[pos + 2].value) == acc.sets.end()) {
+          acc.sets.push_back(cond[pos + 2].value);
+          set_offsets_.push_back(cond[pos + 2].begin);
+        }
+        pos += 4;
+      } else if (t.kind == TokenKind::Identifier && t.text == "Fin") {
+        return "Fin (co-Büchi, Rabin, Streett and parity conditions use it)";
+      } else if (t.kind == TokenKind::Identifier && t.text == "f") {
+        return "'f' inside a condition";
+      } else {
+        return "unexpected '" + t.text + "'";
+      }
+      if (pos < cond.size() && cond[pos].is_symbol('|')) return "a disjunction ('|')";
+      if (pos < cond.size() && cond[pos].is_symbol('&')) {
+        ++pos;
+        continue;
+      }
+      return std::nullopt;
+    }
+  }
+
+  /// `Alias: @name label-expr`: the name stands for the label in later labels and aliases.
+  void read_alias() {
+    Token name = lex_.next();
+    if (name.kind != TokenKind::AliasName)
+      throw ReadFailure{name.begin, "expected an alias name such as @a after 'Alias:'"};
+    if (aliases_.contains(name.text))
+      throw ReadFailure{name.begin, "alias " + name.text + " is defined twice"};
+    aliases_.emplace(name.text, label_or(0));
   }
 
   // ---- body ----
@@ -448,10 +528,35 @@ class HoaReader {
       throw ReadFailure{s.begin, "state " + std::to_string(s.value) + " is defined twice"};
     }
     if (lex_.peek().kind == TokenKind::String) lex_.next();  // the state's name, cosmetic
-    if (lex_.peek().is_symbol('{') && read_marks()) marked_states_.insert(s.value);
+    if (lex_.peek().is_symbol('{')) {
+      if (const std::uint64_t marks = read_marks()) state_marks_[s.value] = marks;
+    }
+    implicit_edges_ = 0;
+    explicit_edges_ = 0;
     while (lex_.peek().kind == TokenKind::Integer || lex_.peek().is_symbol('[')) {
       read_edge(s.value, state_label);
     }
+  }
+
+  /// HOA's implicit labels: the i-th unlabelled edge of a state reads the letter whose
+  /// proposition j is true iff bit j of i is set.
+  std::vector<Cube> implicit_label(std::size_t at) {
+    const std::size_t n = propositions_.size();
+    if (n > kMaxImplicitPropositions) {
+      throw ReadFailure{at, "implicit labels over " + plural(n, "proposition") +
+                                " (tlmp enumerates at most 2^" +
+                                std::to_string(kMaxImplicitPropositions) + " letters)"};
+    }
+    if (explicit_edges_ > 0)
+      throw ReadFailure{at, "a state mixes labelled and unlabelled (implicit) edges"};
+    const std::uint64_t letter = implicit_edges_++;
+    if (letter >= (std::uint64_t{1} << n)) {
+      throw ReadFailure{at, "more implicitly labelled edges than the " +
+                                std::to_string(std::uint64_t{1} << n) + " letters of " +
+                                plural(n, "proposition")};
+    }
+    const std::uint64_t all = (std::uint64_t{1} << n) - 1;
+    return {Cube{letter, ~letter & all}};
   }
 
   void read_edge(std::uint32_t from, const std::optional<std::vector<Cube>>& state_label) {
@@ -462,13 +567,16 @@ class HoaReader {
                           "an edge has a label but its state has one too (HOA: a labelled "
                           "state's edges carry no label)"};
       }
+      if (implicit_edges_ > 0) {
+        throw ReadFailure{lex_.peek().begin,
+                          "a state mixes labelled and unlabelled (implicit) edges"};
+      }
+      ++explicit_edges_;
       cubes = read_label();
     } else if (state_label) {
       cubes = *state_label;
     } else {
-      throw ReadFailure{lex_.peek().begin,
-                        "implicit labels (edges without '[…]') are not supported; tlmp reads "
-                        "explicit labels such as [0&!1], as Spot prints them"};
+      cubes = implicit_label(lex_.peek().begin);
     }
     Token to = expect_integer("a destination state after the label");
     check_state(to.value, to.begin);
@@ -477,17 +585,17 @@ class HoaReader {
                         "universal branching ('&' between destinations) is not supported: tlmp "
                         "reads nondeterministic automata only"};
     }
-    const bool marked = lex_.peek().is_symbol('{') && read_marks();
-    edges_.push_back(RawEdge{from, to.value, std::move(cubes), marked});
+    const std::uint64_t marks = lex_.peek().is_symbol('{') ? read_marks() : 0;
+    edges_.push_back(RawEdge{from, to.value, std::move(cubes), marks});
   }
 
-  /// `{ INT* }`; true when the Inf set is among the marks.
-  bool read_marks() {
+  /// `{ INT* }`; bit j of the result when the condition's j-th set is among the marks.
+  std::uint64_t read_marks() {
     lex_.next();  // {
-    bool has_set = false;
+    std::uint64_t marks = 0;
     while (true) {
       Token t = lex_.next();
-      if (t.is_symbol('}')) return has_set;
+      if (t.is_symbol('}')) return marks;
       if (t.kind != TokenKind::Integer)
         throw ReadFailure{t.begin, "expected an acceptance set number or '}'"};
       if (t.value >= acceptance_->num_sets) {
@@ -495,7 +603,7 @@ class HoaReader {
                                        " is not declared (Acceptance: declares " +
                                        plural(acceptance_->num_sets, "set") + ")"};
       }
-      if (acceptance_->kind == Acceptance::Kind::Inf && t.value == acceptance_->set) has_set = true;
+      if (acceptance_->kind == Acceptance::Kind::Inf) marks |= acceptance_->conjuncts_of(t.value);
     }
   }
 
@@ -569,8 +677,12 @@ class HoaReader {
     if (t.kind == TokenKind::Identifier && t.text == "t") return Formula::tt();
     if (t.kind == TokenKind::Identifier && t.text == "f") return Formula::ff();
     if (t.kind == TokenKind::AliasName) {
-      throw ReadFailure{t.begin, "aliases such as '" + t.text +
-                                     "' are not supported; write labels over proposition numbers"};
+      auto it = aliases_.find(t.text);
+      if (it == aliases_.end()) {
+        throw ReadFailure{t.begin, "alias " + t.text + " is not defined (no 'Alias: " + t.text +
+                                       " …' before it)"};
+      }
+      return it->second;
     }
     if (t.is_symbol('(')) {
       if (depth + 1 > kMaxLabelDepth) {
@@ -599,12 +711,13 @@ class HoaReader {
 
   Buchi build() {
     const std::size_t n = declared_states_ ? *declared_states_ : num_mentioned_;
+    if (acceptance_->sets.size() > 1) return degeneralize(generalized(n));
     Buchi b(propositions_);
     b.name = name_;
     for (std::size_t s = 0; s < n; ++s) b.add_state(false);
     const bool has_edge_marks =
         acceptance_->kind == Acceptance::Kind::Inf &&
-        std::any_of(edges_.begin(), edges_.end(), [](const RawEdge& e) { return e.marked; });
+        std::any_of(edges_.begin(), edges_.end(), [](const RawEdge& e) { return e.marks != 0; });
     if (has_edge_marks) {
       add_split_edges(b, n);
     } else {
@@ -613,7 +726,7 @@ class HoaReader {
         const auto id = static_cast<std::uint32_t>(s);
         const bool accepting =
             acceptance_->kind == Acceptance::Kind::All ||
-            (acceptance_->kind == Acceptance::Kind::Inf && marked_states_.contains(id));
+            (acceptance_->kind == Acceptance::Kind::Inf && state_marks_.contains(id));
         b.set_accepting(StateId(id), accepting);
       }
     }
@@ -628,7 +741,7 @@ class HoaReader {
   /// is HOA's sugar for marking all its outgoing edges.
   void add_split_edges(Buchi& b, std::size_t n) {
     auto accepting_edge = [&](const RawEdge& e) {
-      return e.marked || marked_states_.contains(e.from);
+      return e.marks != 0 || state_marks_.contains(e.from);
     };
     std::vector<std::optional<std::uint32_t>> copy(n);
     std::vector<bool> needs_copy(n, false);
@@ -645,6 +758,32 @@ class HoaReader {
     }
   }
 
+  /// The generalised automaton as read: a state's marks are HOA's sugar for marking all its
+  /// outgoing edges; `f` is one set that no edge carries.
+  Tgba generalized(std::size_t n) const {
+    const bool none = acceptance_->kind == Acceptance::Kind::None;
+    Tgba g(propositions_, none ? 1u : static_cast<unsigned>(acceptance_->sets.size()));
+    g.name = name_;
+    for (std::size_t s = 0; s < n; ++s) g.add_state();
+    for (const RawEdge& e : edges_) {
+      auto it = state_marks_.find(e.from);
+      const std::uint64_t marks = none ? 0 : e.marks | (it == state_marks_.end() ? 0 : it->second);
+      for (const Cube& c : e.cubes) g.add_edge(StateId(e.from), StateId(e.to), c, marks);
+    }
+    for (auto [state, offset] : starts_) g.add_initial(StateId(state));
+    return g;
+  }
+
+ public:
+  /// After read_header and read_body: the automaton with its generalised acceptance.
+  Tgba read_generalized() {
+    read_header();
+    read_body();
+    end_ = lex_.rest();
+    return generalized(declared_states_ ? *declared_states_ : num_mentioned_);
+  }
+
+ private:
   static void add_edges(Buchi& b, std::uint32_t from, std::uint32_t to,
                         const std::vector<Cube>& cubes) {
     for (const Cube& c : cubes) b.add_edge(StateId(from), StateId(to), c);
@@ -663,8 +802,15 @@ class HoaReader {
   std::string name_;
   std::vector<RawEdge> edges_;
   std::unordered_set<std::uint32_t> defined_;
-  std::unordered_set<std::uint32_t> marked_states_;
+  std::map<std::uint32_t, std::uint64_t> state_marks_;
+  std::map<std::string, Formula> aliases_;
+  std::optional<ReadFailure> acceptance_failure_;
+  std::vector<std::size_t> set_offsets_;
+  std::string acc_name_;
+  std::uint64_t implicit_edges_ = 0;
+  std::size_t explicit_edges_ = 0;
   std::size_t num_mentioned_ = 0;
+  std::size_t end_ = 0;
 };
 
 }  // namespace
@@ -693,7 +839,46 @@ std::string to_hoa(const Buchi& a) {
 
 ReadResult read_hoa(std::string_view text) {
   try {
-    return HoaReader(text).read();
+    HoaReader reader(text, 0);
+    Buchi b = reader.read();
+    if (reader.end() < text.size()) {
+      throw ReadFailure{reader.end(),
+                        "text after '--END--' (read_hoa reads a single automaton; "
+                        "read_hoa_stream reads several)"};
+    }
+    return b;
+  } catch (const ReadFailure& failure) {
+    return logic::parse_error_at(text, failure.offset, failure.message);
+  } catch (const std::length_error& e) {
+    return logic::parse_error_at(text, 0, e.what());
+  }
+}
+
+ReadStreamResult read_hoa_stream(std::string_view text) {
+  std::vector<Buchi> automata;
+  try {
+    std::size_t at = detail::skip_blanks(text, 0, true);
+    while (at < text.size()) {
+      HoaReader reader(text, at);
+      automata.push_back(reader.read());
+      at = reader.end();
+    }
+    return automata;
+  } catch (const ReadFailure& failure) {
+    return logic::parse_error_at(text, failure.offset, failure.message);
+  } catch (const std::length_error& e) {
+    return logic::parse_error_at(text, 0, e.what());
+  }
+}
+
+ReadTgbaResult read_hoa_generalized(std::string_view text) {
+  try {
+    HoaReader reader(text, 0);
+    Tgba g = reader.read_generalized();
+    if (reader.end() < text.size()) {
+      throw ReadFailure{reader.end(), "text after '--END--' (one automaton expected)"};
+    }
+    return g;
   } catch (const ReadFailure& failure) {
     return logic::parse_error_at(text, failure.offset, failure.message);
   }

@@ -2,6 +2,7 @@
 /// \file
 /// Emptiness of Büchi automata with witnesses (paper Sec. IV-D) and language utilities.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -46,6 +47,22 @@ logic::LassoWord word_of(const Buchi& a, const Lasso& lasso);
 /// then emptiness.) Names `a` does not know are ignored. Throws std::invalid_argument if the
 /// cycle is empty.
 bool accepts(const Buchi& a, const logic::LassoWord& w);
+
+/// Emptiness of a transition-based generalised Büchi automaton, decided directly: L(a) ≠ ∅ iff
+/// a reachable SCC holds, among the edges inside it, one edge of every acceptance set (with no
+/// set, iff a reachable non-trivial SCC exists). No degeneralisation, so no state blow-up.
+bool is_empty(const Tgba& a);
+
+/// The state-based Büchi automaton of a generalised one (the counter construction of Gastin and
+/// Oddoux 2001): states (q, i) where i < k is the next set awaited; an edge advances i past
+/// every set it carries in order, and a state entered when i wraps past k - 1 is an accepting
+/// copy (q, k). Only the reachable part is built, states numbered in discovery order; k = 0
+/// gives every state accepting. Throws std::length_error beyond
+/// kMaxDegeneralizedStates states.
+Buchi degeneralize(const Tgba& a);
+
+/// degeneralize refuses results with more states than this.
+inline constexpr std::size_t kMaxDegeneralizedStates = 4'000'000;
 
 /// A word accepted by both automata, or nothing when L(a) ∩ L(b) = ∅ (product with acceptance
 /// tracking over the union of the proposition tables).

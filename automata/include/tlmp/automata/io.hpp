@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "tlmp/automata/buchi.hpp"
 #include "tlmp/logic/parse.hpp"
@@ -15,6 +16,10 @@ namespace tlmp::automata {
 
 /// Either the automaton or the first error (line, column, message, the source line).
 using ReadResult = std::variant<Buchi, logic::ParseError>;
+/// Every automaton of a stream, or the first error.
+using ReadStreamResult = std::variant<std::vector<Buchi>, logic::ParseError>;
+/// A generalised Büchi automaton, or the first error.
+using ReadTgbaResult = std::variant<Tgba, logic::ParseError>;
 
 /// The readers refuse automata with more states than this (an error at the count, rather than
 /// an allocation a mistyped `States:` could make fail).
@@ -25,14 +30,25 @@ inline constexpr std::size_t kMaxReadStates = 1'000'000;
 /// (so read_hoa gives back the same automaton, name included). `properties:` lists
 /// `deterministic` when it holds.
 std::string to_hoa(const Buchi& a);
-/// Reads HOA v1 (and v1.1) as printed by Spot's `ltl2tgba -B` / `autfilt`: state- or
-/// transition-based Büchi acceptance (transition-based is converted to state-based: each target
-/// of a marked edge gets an accepting copy, numbered after the original states), `Acceptance:
-/// 0 t` (all states accepting), explicit labels (one Edge per cube of a DNF of the label),
-/// state labels, headers in any order, lower-case headers ignored except `name:` (kept in
-/// Buchi::name). Aliases, implicit labels, alternation, other acceptance conditions, unknown
-/// upper-case headers, undeclared states or propositions and `--ABORT--` are errors.
+/// Reads HOA v1 (and v1.1) as printed by Spot's `ltl2tgba` / `autfilt`, LTL3BA and Owl:
+/// state- or transition-based Büchi acceptance (transition-based is converted to state-based:
+/// each target of a marked edge gets an accepting copy, numbered after the original states),
+/// generalised Büchi (`Acceptance: 2 Inf(0)&Inf(1)`, any conjunction of Inf, degeneralised by
+/// automata::degeneralize), `Acceptance: 0 t` (all states accepting) and `f` (none), explicit
+/// labels (one Edge per cube of a DNF of the label), implicit labels (the i-th unlabelled edge
+/// of a state reads letter i), aliases (`Alias: @a 0&!1`), state labels, headers in any order,
+/// lower-case headers ignored except `name:` (kept in Buchi::name). Other acceptance
+/// conditions are refused with a message naming them (Fin, `|`, and the `acc-name:`);
+/// alternation, unknown upper-case headers, undeclared states, propositions or aliases,
+/// `--ABORT--` and text after `--END--` are errors.
 ReadResult read_hoa(std::string_view text);
+/// Every automaton of a HOA stream (`ltl2tgba -F`, `autfilt` print one after the other), each
+/// read as by read_hoa; an empty text gives none.
+ReadStreamResult read_hoa_stream(std::string_view text);
+/// One HOA automaton with its acceptance kept generalised (for automata::is_empty on Tgba):
+/// state marks become marks on the state's edges, set j of the Tgba is the j-th Inf of the
+/// condition, `t` gives no set, `f` one set that no edge carries.
+ReadTgbaResult read_hoa_generalized(std::string_view text);
 
 /// A SPIN never claim (`never { /* name */`, `if :: (p && !q) -> goto X fi;`) in LTL2BA's
 /// layout: the initial state first (`T0_init`, or `accept_init` when accepting), then the other
@@ -59,5 +75,7 @@ std::string to_dot(const Buchi& a);
 
 /// HOA if the text starts with `HOA:` (after white space and comments), else a never claim.
 ReadResult read_automaton(std::string_view text);
+/// read_hoa_stream if the text starts with `HOA:`, else the one never claim.
+ReadStreamResult read_automata(std::string_view text);
 
 }  // namespace tlmp::automata
