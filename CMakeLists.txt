@@ -35,10 +35,11 @@ endif()
 
 # The module DAG (docs/design.md): core <- logic <- {automata, abstraction} <- planning <- hybrid
 # <- verify <- cli (planning holds the product search of Sec. V between the two siblings and
-# hybrid).
+# hybrid); automata <- crosscheck (external translators) <- cli.
 add_subdirectory(core)
 add_subdirectory(logic)
 add_subdirectory(automata)
+add_subdirectory(crosscheck)
 add_subdirectory(abstraction)
 add_subdirectory(planning)
 add_subdirectory(hybrid)

@@ -10,6 +10,7 @@
 #include "automata_commands.hpp"
 #include "check_controllers_command.hpp"
 #include "common.hpp"
+#include "crosscheck_command.hpp"
 #include "ltl_commands.hpp"
 #include "plan_command.hpp"
 #include "simulate_command.hpp"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   tlmp::cli::register_simulate_command(app, status);
   tlmp::cli::register_verify_command(app, status);
   tlmp::cli::register_check_controllers_command(app, status);
+  tlmp::cli::register_crosscheck_command(app, status);
   if (const std::string word = unknown_command(app, argc, argv); !word.empty()) {
     return report_error("unknown command '" + word + "' (commands: " + command_names(app) +
                         "; run with --help for usage)");

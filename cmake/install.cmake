@@ -5,7 +5,7 @@
 # (examples/consumer). Every installed path is relative to the prefix: the tree is relocatable.
 include(CMakePackageConfigHelpers)
 
-set(tlmp_modules core logic automata abstraction planning hybrid verify)
+set(tlmp_modules core logic automata crosscheck abstraction planning hybrid verify)
 set(tlmp_install_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/tlmp)
 
 foreach(module IN LISTS tlmp_modules)
