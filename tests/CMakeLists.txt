@@ -93,3 +93,13 @@ foreach(name IN ITEMS verify check_controllers)
   string(REPLACE "_" "-" command ${name})
   catch_discover_tests(test_cli_${name} TEST_PREFIX "cli/${command}: ")
 endforeach()
+
+# tlmp::crosscheck: tool runs and the checks, with the deliberately wrong tools of
+# tests/crosscheck/tools (which call the tlmp binary for the automaton they then spoil).
+tlmp_add_module_tests(crosscheck)
+foreach(name IN ITEMS tool check)
+  target_compile_definitions(test_crosscheck_${name} PRIVATE
+    TLMP_CROSSCHECK_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/tools"
+    TLMP_BINARY="$<TARGET_FILE:tlmp>")
+  add_dependencies(test_crosscheck_${name} tlmp)
+endforeach()

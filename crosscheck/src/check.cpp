@@ -175,8 +175,8 @@ FormulaCheck check_formula(Formula f, const std::vector<Tool>& tools, const Chec
     Problem p;
     p.kind = ProblemKind::ToolFailure;
     p.wrong = {k};
-    p.message = translation_name(tools, tr) + ": " + std::string(to_string(tr.run.status)) +
-                (tr.run.message.empty() ? "" : ": " + tr.run.message);
+    p.message = translation_name(tools, tr) + ": " +
+                (tr.run.message.empty() ? std::string(to_string(tr.run.status)) : tr.run.message);
     check.problems.push_back(std::move(p));
   }
   auto automaton = [&](std::size_t k) -> const Buchi& { return *check.translations[k].run.automaton; };
