@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "common.hpp"
+#include "planning_options.hpp"
 #include "tlmp/automata/emptiness.hpp"
 #include "tlmp/automata/io.hpp"
 #include "tlmp/automata/translate.hpp"
@@ -27,6 +28,7 @@ struct TranslateArgs {
   bool stats = false;
   std::vector<std::string> exclusive;  // one comma-separated group per occurrence
   std::size_t max_states = automata::TranslateOptions{}.max_states;
+  AutomatonSource source;  // --translator (and --automaton: converts a file)
 };
 
 std::vector<std::string> split_names(const std::string& list) {
@@ -63,7 +65,37 @@ automata::Buchi translate_or_usage_error(logic::Formula f, const automata::Trans
   }
 }
 
+/// The automaton of --translator or --automaton, printed as tlmp prints its own.
+int run_external_translate(const TranslateArgs& args) {
+  if (!args.exclusive.empty()) throw UsageError("--exclusive is an option of tlmp's own translator, not of --translator/--automaton");
+  if (!args.source.translator.empty() && !args.source.automaton.empty()) {
+    throw UsageError("give --translator CMD or --automaton FILE, not both");
+  }
+  std::optional<logic::Formula> f;
+  if (!args.formula.empty()) f = read_formulas(args.formula, "").front().formula;
+  if (!args.source.translator.empty() && !f) throw UsageError("--translator translates FORMULA: give one");
+  auto start = std::chrono::steady_clock::now();
+  automata::Buchi a = args.source.automaton.empty()
+                          ? run_translator(args.source.translator, *f, args.source.timeout)
+                          : read_automaton_file(args.source.automaton);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (args.stats) {
+    print_json({{"formula", f ? json(logic::to_string(*f)) : json(nullptr)},
+                {"states", a.num_states()},
+                {"edges", a.num_edges()},
+                {"merged_edges", a.num_merged_edges()},
+                {"accepting", a.num_accepting()},
+                {"propositions", a.propositions()},
+                {"seconds", seconds},
+                {"stages", nullptr}});
+  } else {
+    std::cout << format_automaton(a, args.format);
+  }
+  return kSuccess;
+}
+
 int run_translate(const TranslateArgs& args) {
+  if (!args.source.translator.empty() || !args.source.automaton.empty()) return run_external_translate(args);
   logic::Formula f = read_formulas(args.formula, "").front().formula;
   automata::TranslateOptions options = translate_options(args);
   automata::TranslationStats stages;
@@ -136,10 +168,7 @@ std::string states_text(const std::vector<automata::StateId>& states) {
   return s;
 }
 
-int run_emptiness(const EmptinessArgs& args) {
-  automata::ReadResult read = automata::read_automaton(read_text(args.file));
-  if (auto* error = std::get_if<logic::ParseError>(&read)) throw UsageError(error->to_string(args.file));
-  const automata::Buchi& a = std::get<automata::Buchi>(read);
+int emptiness_of(const EmptinessArgs& args, const automata::Buchi& a) {
   std::optional<automata::Lasso> lasso = automata::find_accepting_lasso(a);
   if (args.json) {
     json j = {{"file", args.file}, {"states", a.num_states()}, {"edges", a.num_edges()}, {"empty", !lasso}};
@@ -162,13 +191,27 @@ int run_emptiness(const EmptinessArgs& args) {
   return lasso ? kSuccess : kNegative;
 }
 
+/// Every automaton of the file (a HOA stream holds several): exit 0 when all are non-empty.
+int run_emptiness(const EmptinessArgs& args) {
+  automata::ReadStreamResult read = automata::read_automata(read_text(args.file));
+  if (auto* error = std::get_if<logic::ParseError>(&read)) throw UsageError(error->to_string(args.file));
+  const auto& all = std::get<std::vector<automata::Buchi>>(read);
+  if (all.empty()) throw UsageError(args.file + ": no automaton");
+  int status = kSuccess;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all.size() > 1 && !args.json) std::cout << "automaton " << i + 1 << (all[i].name.empty() ? "" : " (" + all[i].name + ")") << ": ";
+    if (emptiness_of(args, all[i]) != kSuccess) status = kNegative;
+  }
+  return status;
+}
+
 }  // namespace
 
 void register_automata_commands(CLI::App& app, int& status) {
   auto t = std::make_shared<TranslateArgs>();
   CLI::App* translate = app.add_subcommand("translate", "translate an LTL formula into a Büchi automaton");
   translate->footer(wrapped("The automaton as HOA (default), a SPIN never claim or DOT; --stats for its size."));
-  translate->add_option("FORMULA", t->formula, "LTL formula")->required();
+  translate->add_option("FORMULA", t->formula, "LTL formula (may be omitted with --automaton)");
   translate->add_option("--format,-f", t->format, "output format")
       ->check(CLI::IsMember({"hoa", "never", "dot"}))
       ->capture_default_str();
@@ -178,7 +221,11 @@ void register_automata_commands(CLI::App& app, int& status) {
   translate->add_option("--max-states", t->max_states, "state limit of every stage")
       ->check(at_least_one())
       ->capture_default_str();
-  translate->callback([t, &status] { status = run_translate(*t); });
+  add_automaton_options(*translate, t->source);
+  translate->callback([t, &status] {
+    if (t->formula.empty() && t->source.automaton.empty()) throw UsageError("give FORMULA (or --automaton FILE)");
+    status = run_translate(*t);
+  });
 
   auto a = std::make_shared<AcceptsArgs>();
   CLI::App* accepts = app.add_subcommand("accepts", "does the formula's automaton accept a lasso word?");

@@ -49,6 +49,7 @@ struct CheckArgs {
   std::string seed;
   bool certificates = false;
   bool json = false;
+  AutomatonSource source;
 };
 
 ve::CertificateOptions certificate_options(const CheckArgs& args) {
@@ -75,13 +76,15 @@ void print_header(const CheckArgs& args, const ab::Triangulation& t, const std::
 
 int run_check_controllers(const CheckArgs& args) {
   const ve::CertificateOptions options = certificate_options(args);
-  if (args.formula.empty() && (!args.from.empty() || !args.cost.empty())) {
+  const bool planned = !args.formula.empty() || !args.source.automaton.empty();
+  if (!planned && !args.source.translator.empty()) throw UsageError("--translator translates FORMULA: give one");
+  if (!planned && (!args.from.empty() || !args.cost.empty())) {
     throw UsageError(std::string(!args.from.empty() ? "--from" : "--cost") +
                      " is only meaningful with FORMULA (the plan's controllers)");
   }
   if (!args.cost.empty()) cost_model(args.cost);
   std::optional<logic::Formula> phi;
-  if (!args.formula.empty()) phi = read_specification(args.formula);
+  if (planned) phi = specification_or_automaton(args.formula, args.source);
   const std::shared_ptr<const pl::Scene> scene = load_scene(args.world, args.mesh);
   const ab::Workspace& w = scene->world;
   const ab::Triangulation& t = scene->triangulation;
@@ -89,8 +92,9 @@ int run_check_controllers(const CheckArgs& args) {
   std::vector<ve::ControllerUse> uses;
   std::string formula;
   if (phi) {
-    formula = logic::to_string(*phi);
+    formula = args.formula.empty() ? "automaton " + args.source.automaton : logic::to_string(*phi);
     pl::TaskOptions task_options;
+    apply_automaton_source(args.source, task_options);
     task_options.plan.cost = cost_model(args.cost.empty() ? "hops" : args.cost);
     task_options.start = start_option(args.from);
     const pl::Task task = make_task(scene, *phi, task_options);
@@ -148,6 +152,7 @@ void register_check_controllers_command(CLI::App& app, int& status) {
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
   command->add_option("FORMULA", args->formula,
                       "LTL formula over the world's region names: check only its plan's controllers");
+  add_automaton_options(*command, args->source);
   command->add_option("--from", args->from, "start point X,Y of the plan (default: the world's initial point)");
   command->add_option("--cost", args->cost,
                       "the plan's cost model: hops (fewest triangle crossings, default) or length");

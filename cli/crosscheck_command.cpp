@@ -207,8 +207,10 @@ void print_table(const std::vector<FormulaCheck>& checks, const std::vector<cros
   for (std::size_t i = 0; i < checks.size(); ++i) {
     for (const auto& p : checks[i].problems) {
       if (num_problems++ == 0) std::printf("\nproblems:\n");
+      // One line per problem: a parse error's source line and caret are in --json.
+      const std::string line = p.message.substr(0, p.message.find('\n'));
       std::printf("  #%zu %s: [%s] %s\n", i + 1, logic::to_string(checks[i].formula).c_str(),
-                  std::string(crosscheck::to_string(p.kind)).c_str(), p.message.c_str());
+                  std::string(crosscheck::to_string(p.kind)).c_str(), line.c_str());
     }
   }
   std::printf("\n%zu formulas, %zu tools, %zu problems\n", checks.size(), tools.size(), num_problems);

@@ -47,6 +47,7 @@ struct PlanArgs {
   pl::MeshOverrides mesh;
   std::string svg;
   bool json = false;
+  AutomatonSource source;
 };
 
 const char* kind_name(pl::Diagnosis::Kind kind) {
@@ -216,7 +217,7 @@ void print_summary(const pl::Plan& plan, const PlanArgs& args, const std::string
 }
 
 int run_plan(const PlanArgs& args) {
-  const logic::Formula phi = read_specification(args.formula);
+  const logic::Formula phi = specification_or_automaton(args.formula, args.source);
   if (!std::isfinite(args.beta) || args.beta < 0) {
     std::ostringstream message;
     message << "--beta " << args.beta << ": the cycle weight must be a finite number >= 0";
@@ -229,12 +230,13 @@ int run_plan(const PlanArgs& args) {
   options.plan.max_cycle_work = args.max_cycle_work;
   options.plan.threads = args.threads;
   options.start = start_option(args.from);
+  apply_automaton_source(args.source, options);
   const pl::Task task = make_task(load_scene(args.world, args.mesh), phi, options);
   const pl::Plan& plan = task.plan();
   const Timings seconds{task.seconds().translate, task.seconds().triangulate};
 
   if (!args.svg.empty()) write_svg(args.svg, task.scene().world, task.triangulation(), plan, task.start());
-  const std::string formula = logic::to_string(phi);
+  const std::string formula = args.formula.empty() ? "automaton " + args.source.automaton : logic::to_string(phi);
   if (args.json) {
     print_json(plan_json(plan, args, formula, task.start(), seconds));
   } else {
@@ -257,7 +259,9 @@ void register_plan_command(CLI::App& app, int& status) {
       "FTS with the Büchi automaton and finds the optimal accepting lasso. Exit 0 with the plan, "
       "1 with a diagnosis when there is none."));
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
-  command->add_option("FORMULA", args->formula, "LTL formula over the world's region names")->required();
+  command->add_option("FORMULA", args->formula,
+                      "LTL formula over the world's region names (may be omitted with --automaton)");
+  add_automaton_options(*command, args->source);
   command->add_option("--from", args->from, "start point X,Y (default: the world's initial point)");
   command->add_option("--cost", args->cost,
                       "hops: fewest triangle crossings (the paper's plan); length: Euclidean length "

@@ -5,9 +5,17 @@
 #include <iostream>
 #include <sstream>
 
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <variant>
+
 #include "common.hpp"
+#include "tlmp/automata/io.hpp"
 #include "tlmp/automata/product.hpp"
 #include "tlmp/automata/translate.hpp"
+#include "tlmp/crosscheck/tool.hpp"
+#include "tlmp/logic/print.hpp"
 
 namespace tlmp::cli {
 
@@ -105,6 +113,69 @@ planning::Task make_task(std::shared_ptr<const planning::Scene> scene, logic::Fo
   } catch (const automata::SearchLimit& e) {
     throw search_limit_error(e);
   }
+}
+
+void add_automaton_options(CLI::App& command, AutomatonSource& source) {
+  command.add_option("--translator", source.translator,
+                     "translate FORMULA with this tool instead of tlmp's translator, e.g. "
+                     "'ltl2tgba -B %f' or 'spin -f %s >%N' (docs/crosscheck.md)");
+  command.add_option("--automaton", source.automaton,
+                     "use this automaton (HOA or never claim, - for stdin) instead of "
+                     "translating FORMULA; its propositions must name regions");
+  command.add_option("--translator-timeout", source.timeout, "seconds the --translator may take")
+      ->capture_default_str();
+}
+
+automata::Buchi read_automaton_file(const std::string& file) {
+  std::string text;
+  if (file == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), {});
+  } else {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw UsageError(file + ": cannot open file");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  automata::ReadResult read = automata::read_automaton(text);
+  if (auto* error = std::get_if<logic::ParseError>(&read)) throw UsageError(error->to_string(file));
+  return std::get<automata::Buchi>(std::move(read));
+}
+
+automata::Buchi run_translator(const std::string& translator, logic::Formula phi, double timeout) {
+  if (!(timeout > 0) || timeout > 86400) throw UsageError("--translator-timeout must be in (0, 86400] seconds");
+  crosscheck::Tool tool;
+  try {
+    tool = crosscheck::parse_tool(translator);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--translator '" + translator + "': " + e.what());
+  }
+  const auto run = crosscheck::run_tool(
+      tool, phi, std::chrono::milliseconds(static_cast<long long>(timeout * 1000)));
+  if (!run.automaton) {
+    throw UsageError("--translator '" + translator + "' on " + logic::to_string(phi) + ": " +
+                     std::string(crosscheck::to_string(run.status)) +
+                     (run.message.empty() ? "" : ": " + run.message));
+  }
+  return *run.automaton;
+}
+
+void apply_automaton_source(const AutomatonSource& source, planning::TaskOptions& options) {
+  if (!source.translator.empty() && !source.automaton.empty()) {
+    throw UsageError("give --translator CMD or --automaton FILE, not both");
+  }
+  if (!source.automaton.empty()) options.automaton = read_automaton_file(source.automaton);
+  if (!source.translator.empty()) {
+    const AutomatonSource copy = source;
+    options.translator = [copy](logic::Formula phi) {
+      return run_translator(copy.translator, phi, copy.timeout);
+    };
+  }
+}
+
+logic::Formula specification_or_automaton(const std::string& formula, const AutomatonSource& source) {
+  if (!formula.empty()) return read_specification(formula);
+  if (source.automaton.empty()) throw UsageError("give FORMULA (or --automaton FILE)");
+  if (!source.translator.empty()) throw UsageError("--translator translates FORMULA: give one");
+  return logic::Formula::tt();
 }
 
 }  // namespace tlmp::cli

@@ -46,6 +46,31 @@ std::shared_ptr<const planning::Scene> load_scene(const std::string& world,
 planning::Task make_task(std::shared_ptr<const planning::Scene> scene, logic::Formula phi,
                          const planning::TaskOptions& options);
 
+/// --translator CMD and --automaton FILE: where B comes from when not from tlmp's translator.
+struct AutomatonSource {
+  std::string translator;  ///< a tool command in ltlcross's convention (docs/crosscheck.md)
+  std::string automaton;   ///< a HOA or never-claim file, - for standard input
+  double timeout = 60;     ///< seconds the translator may take
+};
+
+/// Adds --translator CMD, --automaton FILE and --translator-timeout SECONDS to `command`.
+void add_automaton_options(CLI::App& command, AutomatonSource& source);
+
+/// The automaton of --automaton FILE (HOA, one automaton, or a never claim), with a bad file as
+/// UsageError naming FILE:LINE:COLUMN.
+automata::Buchi read_automaton_file(const std::string& file);
+
+/// `translator`'s automaton for φ, a failure of the tool as UsageError with its message.
+automata::Buchi run_translator(const std::string& translator, logic::Formula phi, double timeout);
+
+/// Puts the source's automaton or translator into `options` (nothing when neither is given);
+/// UsageError when both are.
+void apply_automaton_source(const AutomatonSource& source, planning::TaskOptions& options);
+
+/// FORMULA as the task's specification (read_specification), or with --automaton and no
+/// FORMULA the formula true, standing only for the task's label; UsageError without either.
+logic::Formula specification_or_automaton(const std::string& formula, const AutomatonSource& source);
+
 /// The UsageError for a search that hit its limit: the library's message, with the option
 /// that raises the limit.
 UsageError search_limit_error(const automata::SearchLimit& e);

@@ -62,6 +62,7 @@ struct SimulateArgs {
   std::string svg;
   std::string out;
   bool json = false;
+  AutomatonSource source;  // --translator / --automaton: B from another tool
 };
 
 void write_text(const std::string& file, const std::string& what, const std::string& text) {
@@ -210,6 +211,7 @@ int run_simulate(const SimulateArgs& args) {
   pl::TaskOptions options;
   options.plan = settings.plan;
   options.start = start_option(args.from);
+  apply_automaton_source(args.source, options);
   const pl::Task task = make_task(load_scene(args.world, args.mesh), phi, options);
   const pl::Plan& plan = task.plan();
   if (!plan.satisfiable) {
@@ -253,6 +255,7 @@ void register_simulate_command(CLI::App& app, int& status) {
       "is violated or not completed."));
   command->add_option("WORLD", args->world, "world file (JSON)")->required();
   command->add_option("FORMULA", args->formula, "LTL formula over the world's region names")->required();
+  add_automaton_options(*command, args->source);
   command->add_option("--from", args->from, "start point X,Y (default: the world's initial point)");
   command->add_option("--teleports", args->teleports,
                       "K: the adversary teleports the robot K times, at random instants, to random "

@@ -103,3 +103,12 @@ foreach(name IN ITEMS tool check)
     TLMP_BINARY="$<TARGET_FILE:tlmp>")
   add_dependencies(test_crosscheck_${name} tlmp)
 endforeach()
+
+# `tlmp crosscheck` and the external-translator options against the real binary.
+add_executable(test_cli_crosscheck cli/crosscheck.cpp)
+target_link_libraries(test_cli_crosscheck PRIVATE Catch2::Catch2WithMain nlohmann_json::nlohmann_json tlmp::options)
+target_include_directories(test_cli_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_cli_crosscheck PRIVATE TLMP_BINARY="$<TARGET_FILE:tlmp>"
+                           TLMP_CROSSCHECK_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck/tools")
+add_dependencies(test_cli_crosscheck tlmp)
+catch_discover_tests(test_cli_crosscheck TEST_PREFIX "cli/crosscheck: ")

@@ -71,6 +71,19 @@ void refine_diagnosis(Plan& plan, const ab::Triangulation& t, logic::Formula phi
   }
 }
 
+/// An automaton from elsewhere must speak of the world's regions only: the product of Sec. V
+/// reads its propositions as region names, and a name of no region would be false everywhere
+/// without the translator's warning about φ having said so.
+void check_automaton_propositions(const Scene& scene, const au::Buchi& b) {
+  const auto& regions = scene.triangulation.region_names();
+  for (const std::string& p : b.propositions()) {
+    if (std::find(regions.begin(), regions.end(), p) == regions.end()) {
+      throw TaskError(TaskError::Kind::Automaton, "the automaton's proposition \"" + p +
+                                                      "\" names no region of " + scene.label);
+    }
+  }
+}
+
 }  // namespace
 
 TaskError::TaskError(Kind kind, const std::string& message)
@@ -131,12 +144,20 @@ Task::Task(std::shared_ptr<const Scene> scene, logic::Formula phi, const TaskOpt
   m.start = start_point(*m.scene, options.start);
   m.translate = translation_options(*m.scene, phi, options);
   auto clock = Clock::now();
-  m.b.emplace(au::translate(phi, m.translate));
+  const bool external = options.automaton || options.translator;
+  if (options.automaton) {
+    m.b.emplace(*options.automaton);
+  } else if (options.translator) {
+    m.b.emplace(options.translator(phi));
+  } else {
+    m.b.emplace(au::translate(phi, m.translate));
+  }
   m.seconds.translate = seconds_since(clock);
+  if (external) check_automaton_propositions(*m.scene, *m.b);
   m.warnings = ab::unknown_proposition_messages(m.scene->triangulation.region_names(), phi, m.scene->label);
   m.planner.emplace(m.scene->triangulation, *m.b, m.start, options.plan);
   m.plan = m.planner->plan();
-  refine_diagnosis(m.plan, m.scene->triangulation, phi, m.translate, m.start);
+  if (!external) refine_diagnosis(m.plan, m.scene->triangulation, phi, m.translate, m.start);
 }
 
 Task::~Task() = default;

@@ -290,3 +290,61 @@ TEST_CASE("a region that formulas must quote plans quoted, and unquoted the warn
   CHECK_THAT(unquoted.err, Catch::Contains("oal is not a region of") &&
                                Catch::Contains("the region \"Goal\" must be quoted in formulas"));
 }
+
+namespace {
+
+/// The plan without its timings.
+json plan_without_seconds(const std::vector<std::string>& args) {
+  const Run r = tlmp(args);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  json j = json::parse(r.out);
+  j.erase("seconds");
+  j.erase("formula");
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("plans from --automaton equal tlmp's own plans (HOA and never claim)") {
+  const std::string world = room();
+  // The task translates with the world's disjoint regions as one exclusive group (Sec. II);
+  // tlmp translate -e gives the same automaton, which --automaton then plans with.
+  for (const std::string formula : {"F area1 & F area2", "G F area1 & G F area2", "!area2 U area1"}) {
+    const json own = plan_without_seconds({"plan", "--json", world, formula});
+    for (const std::string format : {"hoa", "never"}) {
+      const Run translated = tlmp({"translate", formula, "-e", "area1,area2", "-f", format});
+      REQUIRE(translated.status == 0);
+      const std::string file = write_file("automaton." + format, translated.out).string();
+      INFO(formula << " via " << format);
+      CHECK(plan_without_seconds({"plan", "--json", world, "--automaton", file}) == own);
+      CHECK(plan_without_seconds({"plan", "--json", world, formula, "--automaton", file}) == own);
+    }
+  }
+  // --translator through the built-in: the same automaton without the groups, the same cost.
+  const json own = plan_without_seconds({"plan", "--json", world, "F area1 & F area2"});
+  const json external = plan_without_seconds({"plan", "--json", world, "F area1 & F area2", "--translator", "tlmp"});
+  CHECK(external["cost"] == own["cost"]);
+}
+
+TEST_CASE("--automaton and --translator: bad input is exit status 2 with a message") {
+  const std::string world = room();
+  const std::string bad = write_file("bad.hoa", "HOA: v1\nStates: x\n").string();
+  const Run r = tlmp({"plan", world, "--automaton", bad});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("bad.hoa:2:9:"));
+  const Run translated = tlmp({"translate", "F nowhere"});
+  const std::string unknown = write_file("unknown.hoa", translated.out).string();
+  const Run no_region = tlmp({"plan", world, "--automaton", unknown});
+  CHECK(no_region.status == 2);
+  CHECK_THAT(no_region.err, Catch::Contains("the automaton's proposition \"nowhere\" names no region"));
+  CHECK(tlmp({"plan", world}).status == 2);
+  CHECK(tlmp({"plan", world, "--translator", "tlmp"}).status == 2);
+  CHECK(tlmp({"plan", world, "F area1", "--translator", "tlmp", "--automaton", unknown}).status == 2);
+  const Run failing = tlmp({"plan", world, "F area1", "--translator", "exit 4"});
+  CHECK(failing.status == 2);
+  CHECK_THAT(failing.err, Catch::Contains("exit code 4"));
+  const Run missing = tlmp({"plan", world, "--automaton", "/no/such/file"});
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.err, Catch::Contains("/no/such/file: cannot open file"));
+}

@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -42,6 +43,7 @@ class TaskError : public std::invalid_argument {
     Triangulation,  ///< the world cannot be triangulated under the mesh options
     Start,          ///< no start point, or one outside the free space
     Formula,        ///< the formula is outside LTL₋X (it uses next)
+    Automaton,      ///< a given automaton (TaskOptions::automaton, ::translator) does not fit
   };
   TaskError(Kind kind, const std::string& message);
   /// Which input is wrong.
@@ -95,6 +97,13 @@ struct TaskOptions {
   PlanOptions plan;                         ///< cost model, β, product and search limits
   ExclusiveRegions exclusive = ExclusiveRegions::Auto;
   std::size_t max_buchi_states = automata::TranslateOptions{}.max_states;
+  /// B itself, used instead of translating φ (another tool's automaton, read from a file): φ
+  /// is then only the task's label and what simulations check their words against. Neither
+  /// the exclusive groups nor max_buchi_states apply to it.
+  std::optional<automata::Buchi> automaton;
+  /// An external translator: B = translator(φ) instead of automata::translate (ignored when
+  /// `automaton` is given). May throw; its exceptions pass through the Task constructor.
+  std::function<automata::Buchi(logic::Formula)> translator;
 };
 
 /// Wall-clock seconds of the stages.
@@ -113,7 +122,8 @@ struct TaskTimes {
 class Task {
  public:
   /// Throws TaskError (Formula) when φ uses next (the continuous semantics of Sec. IV-B has
-  /// none), TaskError (Start) when no start point is given and the world has none or it lies
+  /// none), TaskError (Automaton) when a given automaton (options.automaton or
+  /// options.translator's) has a proposition that names no region of the world, TaskError (Start) when no start point is given and the world has none or it lies
   /// outside the free space, and automata::TranslationLimit, ProductLimit or SearchLimit
   /// past the limits of `options`.
   Task(Scene scene, logic::Formula phi, const TaskOptions& options = {});
@@ -133,7 +143,8 @@ class Task {
   logic::Formula formula() const;
   /// x0.
   abstraction::Point start() const;
-  /// The options the automaton was translated with (the exclusive groups included).
+  /// The options the automaton was translated with (the exclusive groups included; not used
+  /// when the automaton was given or made by options.translator).
   const automata::TranslateOptions& translate_options() const;
   /// B (Definition 3).
   const automata::Buchi& automaton() const;
