@@ -176,3 +176,34 @@ TEST_CASE("the limits of the options stop the task with the library's exceptions
   tiny_product.plan.product.max_states = 10;
   CHECK_THROWS_AS(pl::load_task(kExample1, phi, tiny_product), au::ProductLimit);
 }
+
+TEST_CASE("a given automaton or translator replaces the translator, through the same task") {
+  const auto scene = std::make_shared<const pl::Scene>(pl::load_scene(kExample1));
+  const auto phi = parse_formula_or_throw(kCoverage);
+  const pl::Task own(scene, phi);
+  pl::TaskOptions given;
+  given.automaton = own.automaton();
+  const pl::Task from_automaton(scene, phi, given);
+  auto triangles = [](const std::vector<pl::PlanStep>& steps) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    for (const auto& s : steps) out.emplace_back(s.triangle.value(), s.buchi.value());
+    return out;
+  };
+  CHECK(triangles(from_automaton.plan().prefix) == triangles(own.plan().prefix));
+  CHECK(triangles(from_automaton.plan().cycle) == triangles(own.plan().cycle));
+  CHECK(from_automaton.plan().cost == own.plan().cost);
+
+  pl::TaskOptions external;
+  int calls = 0;
+  external.translator = [&](tlmp::logic::Formula f) {
+    ++calls;
+    return au::translate(f);  // without the exclusive group: another automaton, the same cost
+  };
+  const pl::Task from_translator(scene, phi, external);
+  CHECK(calls == 1);
+  CHECK(from_translator.plan().cost == own.plan().cost);
+
+  pl::TaskOptions unknown;
+  unknown.automaton = au::translate(parse_formula_or_throw("F nowhere"));
+  CHECK(error_kind([&] { pl::Task(scene, phi, unknown); }) == pl::TaskError::Kind::Automaton);
+}
