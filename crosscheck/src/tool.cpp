@@ -108,6 +108,14 @@ std::string with_stderr(std::string message, const std::string& err) {
   return tail.empty() ? message : message + "; stderr: " + tail;
 }
 
+/// A failed tool's explanation: its standard error, or its standard output when it wrote its
+/// complaint there (SPIN does).
+std::string with_complaint(std::string message, const std::string& err, const std::string& out) {
+  if (!tail_of(err).empty()) return with_stderr(std::move(message), err);
+  const std::string tail = tail_of(out);
+  return tail.empty() ? message : message + "; stdout: " + tail;
+}
+
 /// A fresh private directory for one run's files.
 class TempDir {
  public:
@@ -282,7 +290,7 @@ ToolRun run_tool(const Tool& tool, logic::Formula f, std::chrono::milliseconds t
     }
     if (*p.exit_code != 0) {
       run.status = RunStatus::ExitCode;
-      run.message = with_stderr("exit code " + std::to_string(*p.exit_code), p.err);
+      run.message = with_complaint("exit code " + std::to_string(*p.exit_code), p.err, p.out);
       return run;
     }
     const bool to_file = tool.output != OutputKind::Stdout;
