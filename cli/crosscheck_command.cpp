@@ -319,7 +319,7 @@ int run_crosscheck(const CrosscheckArgs& args) {
 
 void register_crosscheck_command(CLI::App& app, int& status) {
   auto a = std::make_shared<CrosscheckArgs>();
-  CLI::App* c = app.add_subcommand("crosscheck", "cross-check LTL translators (as ltlcross), naming the wrong one");
+  CLI::App* c = app.add_subcommand("crosscheck", "compare LTL translators, naming the wrong one");
   c->footer(wrapped(
       "Each tool translates every formula φ and its negation. Checked: every A_i(φ) ⊗ A_j(¬φ) is "
       "empty, every A_i(φ) is empty iff the others are, and every automaton agrees with the "

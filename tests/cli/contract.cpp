@@ -56,9 +56,9 @@ TEST_CASE("tlmp --help lists every command in one line of at most 80 columns") {
     if (line.rfind("Subcommands:", 0) == 0) in_commands = true;
     else if (in_commands && line.rfind("  ", 0) == 0) ++commands;
   }
-  CHECK(commands == 9);
+  CHECK(commands == 10);
   // The details are in each command's own help, wrapped as well.
-  for (const char* command : {"plan", "simulate", "verify", "check-controllers", "emptiness"}) {
+  for (const char* command : {"plan", "simulate", "verify", "check-controllers", "emptiness", "crosscheck"}) {
     const Run c = tlmp({command, "--help"});
     std::string text = c.out;
     std::replace(text.begin(), text.end(), '\n', ' ');

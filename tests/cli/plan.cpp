@@ -327,7 +327,7 @@ TEST_CASE("plans from --automaton equal tlmp's own plans (HOA and never claim)")
   CHECK(external["cost"] == own["cost"]);
 }
 
-TEST_CASE("--automaton and --translator: bad input is exit status 2 with a message") {
+TEST_CASE("bad input to --automaton and --translator is exit status 2 with a message") {
   const std::string world = room();
   const std::string bad = write_file("bad.hoa", "HOA: v1\nStates: x\n").string();
   const Run r = tlmp({"plan", world, "--automaton", bad});

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "tlmp/automata/emptiness.hpp"
 #include "tlmp/crosscheck/process.hpp"
@@ -34,13 +35,23 @@ bool on_path(const std::string& program) {
 }
 
 /// The process is gone or a zombie (killed, not yet reaped by its new parent).
-bool is_dead(pid_t pid) {
+bool is_gone(pid_t pid) {
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
   std::string text;
   if (!std::getline(stat, text)) return true;
   const std::size_t close = text.rfind(')');
   return close != std::string::npos && close + 2 < text.size() &&
          (text[close + 2] == 'Z' || text[close + 2] == 'X');
+}
+
+/// SIGKILL is delivered asynchronously: wait (a bounded number of polls, not a time limit on
+/// the code under test) until the process is gone.
+bool is_dead(pid_t pid) {
+  for (int i = 0; i < 500; ++i) {
+    if (is_gone(pid)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
 }
 
 }  // namespace
