@@ -57,6 +57,8 @@ struct SimulateArgs {
   std::optional<double> max_area, max_edge, min_angle;
   std::size_t max_cycle_work;
   unsigned threads;
+  std::optional<std::string> sampling;
+  std::size_t progress_repeats;
 };
 
 Run simulate(py::handle world, py::handle formula, const SimulateArgs& a) {
@@ -83,6 +85,15 @@ Run simulate(py::handle world, py::handle formula, const SimulateArgs& a) {
   }
   if (a.slow_down && !a.sample_dt) throw UsageError("slow_down applies to sampled supervision only: give sample_dt too");
   execution.slow_down = a.slow_down;
+  // As `tlmp simulate`: sampled supervision is safe unless the paper's plain mode is asked for.
+  if (a.sampling) {
+    if (!a.sample_dt) throw UsageError("sampling applies to sampled supervision only: give sample_dt too");
+    if (*a.sampling != "safe" && *a.sampling != "plain") {
+      throw UsageError("sampling " + *a.sampling + ": expected safe or plain");
+    }
+  }
+  execution.sampling = a.sampling == "plain" ? hy::Sampling::Plain : hy::Sampling::Safe;
+  execution.progress_repeats = a.progress_repeats;
   const logic::Formula phi = formula_arg(formula);
   std::shared_ptr<const pl::Scene> scene = scene_arg(world, mesh_arg(a.max_area, a.max_edge, a.min_angle));
   if (!options.start && !scene->world.initial) {
@@ -172,6 +183,8 @@ A closed-loop run (Algorithm 3): the outcome, the counts, the observed word and 
       .def_property_readonly("teleports", [](const Run& r) { return result_of(r).trajectory.teleports.size(); })
       .def_property_readonly("divergences", [](const Run& r) { return result_of(r).divergences; })
       .def_property_readonly("missed_transitions", [](const Run& r) { return result_of(r).missed_transitions; })
+      .def_property_readonly("no_progress", [](const Run& r) { return result_of(r).no_progress; },
+                             "The run stopped early: it made no progress towards acceptance.")
       .def_property_readonly("laps", [](const Run& r) { return result_of(r).laps_completed; })
       .def_property_readonly("min_speed_factor", [](const Run& r) { return result_of(r).min_speed_factor; })
       .def_property_readonly("notes", [](const Run& r) { return result_of(r).notes; })
@@ -214,10 +227,12 @@ A closed-loop run (Algorithm 3): the outcome, the counts, the observed word and 
          std::size_t laps, bool slow_down, const std::string& cost, std::optional<std::pair<double, double>> start,
          std::size_t max_replans, double max_time, std::vector<std::pair<double, std::pair<double, double>>> script,
          std::optional<double> max_area, std::optional<double> max_edge, std::optional<double> min_angle,
-         std::size_t max_cycle_work, unsigned threads) {
+         std::size_t max_cycle_work, unsigned threads, std::optional<std::string> sampling,
+         std::size_t progress_repeats) {
         return simulate(world, formula,
                         SimulateArgs{teleports, seed, sample_dt, laps, slow_down, cost, start, max_replans, max_time,
-                                     std::move(script), max_area, max_edge, min_angle, max_cycle_work, threads});
+                                     std::move(script), max_area, max_edge, min_angle, max_cycle_work, threads,
+                                     std::move(sampling), progress_repeats});
       },
       py::arg("world"), py::arg("formula"), py::kw_only(), py::arg("teleports") = 0, py::arg("seed") = 0,
       py::arg("sample_dt") = py::none(), py::arg("laps") = 1, py::arg("slow_down") = false, py::arg("cost") = "hops",
@@ -226,9 +241,12 @@ A closed-loop run (Algorithm 3): the outcome, the counts, the observed word and 
       py::arg("script") = std::vector<std::pair<double, std::pair<double, double>>>{},
       py::arg("max_area") = py::none(), py::arg("max_edge") = py::none(), py::arg("min_angle") = py::none(),
       py::arg("max_cycle_work") = automata::SearchOptions{}.max_cycle_work, py::arg("threads") = 0u,
+      py::arg("sampling") = py::none(), py::arg("progress_repeats") = 50,
       "Algorithm 3 (`tlmp simulate`): plans, then runs the robot under the supervisor against "
       "`teleports` random jumps (seed `seed`) or a `script` of (t, (x, y)) jumps; event-driven "
-      "supervision, or sampled every `sample_dt` seconds.");
+      "supervision, or sampled every `sample_dt` seconds: `sampling='safe'` (the default, no "
+      "transition missed) or `'plain'` (the paper's Fig. 1). A run without progress stops after "
+      "`progress_repeats` repeats (0: never), as in `tlmp simulate`.");
 }
 
 }  // namespace tlmp::python

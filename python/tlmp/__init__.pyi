@@ -160,6 +160,7 @@ class Run:
     teleports: int
     divergences: int
     missed_transitions: int
+    no_progress: bool
     laps: int
     min_speed_factor: float
     notes: list[str]
@@ -189,6 +190,8 @@ def simulate(
     min_angle: Optional[float] = None,
     max_cycle_work: int = ...,
     threads: int = 0,
+    sampling: Optional[str] = None,
+    progress_repeats: int = 50,
 ) -> Run: ...
 
 class Verdict:

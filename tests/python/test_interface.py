@@ -147,6 +147,14 @@ def test_simulate_and_verify(example1, tmp_path):
     assert recurrence.trajectory.cycle_from is not None
     sampled = tlmp.simulate(example1, "F area1", sample_dt=0.5)
     assert sampled.accepted
+    # Safe sampling (the default) misses no transition; the paper's plain mode does (Fig. 1).
+    task = "F area1 & F area2 & F area3 & F area4"
+    safe = tlmp.simulate(example1, task, sample_dt=1)
+    plain = tlmp.simulate(example1, task, sample_dt=1, sampling="plain")
+    assert safe.accepted and safe.missed_transitions == 0 and not safe.no_progress
+    assert plain.accepted and plain.missed_transitions > 0
+    with pytest.raises(tlmp.Error, match="expected safe or plain"):
+        tlmp.simulate(example1, task, sample_dt=1, sampling="sloppy")
     none = tlmp.simulate(example1, "F area1 & G !area1")
     assert not none.satisfiable and not none.accepted and none.diagnosis
 
