@@ -7,13 +7,13 @@
 # An extension module is a shared object, so the static libraries it links are compiled as
 # position-independent code (only they: the executables and tests keep Debian's default PIE).
 set_target_properties(tlmp_logic tlmp_automata tlmp_abstraction tlmp_planning tlmp_hybrid
-                      tlmp_verify PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      tlmp_verify tlmp_crosscheck PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(_tlmp MODULE NO_EXTRAS
   src/module.cpp src/logic.cpp src/automata.cpp src/abstraction.cpp src/planning.cpp
   src/hybrid.cpp src/verify.cpp)
 target_link_libraries(_tlmp PRIVATE tlmp::planning tlmp::hybrid tlmp::verify tlmp::abstraction
-                      tlmp::automata tlmp::logic tlmp::options)
+                      tlmp::crosscheck tlmp::automata tlmp::logic tlmp::options)
 set_target_properties(_tlmp PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

@@ -1,5 +1,6 @@
 // tlmp.Buchi, tlmp.translate and tlmp.read_automaton: the translator (LTL2BA's pipeline),
 // the peers' formats and the emptiness check with its witness (Sec. IV-D).
+#include <chrono>
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "tlmp/automata/emptiness.hpp"
 #include "tlmp/automata/io.hpp"
 #include "tlmp/automata/translate.hpp"
+#include "tlmp/crosscheck/tool.hpp"
 #include "tlmp/logic/print.hpp"
 
 namespace tlmp::python {
@@ -46,6 +48,24 @@ py::object lasso_python(const au::Buchi& b, const std::optional<au::Lasso>& lass
 }
 
 }  // namespace
+
+automata::Buchi run_translator(const std::string& command, logic::Formula phi, double timeout) {
+  if (!(timeout > 0) || timeout > 86400) throw UsageError("timeout must be in (0, 86400] seconds");
+  crosscheck::Tool tool;
+  try {
+    tool = crosscheck::parse_tool(command);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("translator '" + command + "': " + e.what());
+  }
+  const crosscheck::ToolRun run =
+      crosscheck::run_tool(tool, phi, std::chrono::milliseconds(static_cast<long long>(timeout * 1000)));
+  if (!run.automaton) {
+    throw UsageError("translator '" + command + "' on " + logic::to_string(phi) + ": " +
+                     std::string(crosscheck::to_string(run.status)) +
+                     (run.message.empty() ? "" : ": " + run.message));
+  }
+  return *run.automaton;
+}
 
 void bind_automata(py::module_& m) {
   py::class_<au::Buchi>(m, "Buchi", R"doc(
@@ -95,7 +115,12 @@ A state-based Büchi automaton (Def. 3) over the proposition table `propositions
   m.def(
       "translate",
       [](py::handle f, std::optional<std::vector<std::vector<std::string>>> exclusive, std::size_t max_states,
-         bool simplify, bool simulation) {
+         bool simplify, bool simulation, std::optional<std::string> translator, double timeout) {
+        if (translator) {
+          const logic::Formula phi = formula_arg(f);
+          py::gil_scoped_release release;
+          return run_translator(*translator, phi, timeout);
+        }
         au::TranslateOptions options;
         if (exclusive) options.exclusive = *exclusive;
         options.max_states = max_states;
@@ -107,10 +132,12 @@ A state-based Büchi automaton (Def. 3) over the proposition table `propositions
       },
       py::arg("formula"), py::kw_only(), py::arg("exclusive") = py::none(),
       py::arg("max_states") = au::TranslateOptions{}.max_states, py::arg("simplify") = true,
-      py::arg("simulation") = true,
+      py::arg("simulation") = true, py::arg("translator") = py::none(), py::arg("timeout") = 10.0,
       "LTL -> Büchi (Gastin-Oddoux's pipeline, `tlmp translate`). `exclusive`: groups of "
       "propositions of which at most one holds in a letter (disjoint regions); raises "
-      "tlmp.LimitError past max_states.");
+      "tlmp.LimitError past max_states. `translator`: an external tool instead, as a template "
+      "of `tlmp crosscheck --tool` (e.g. 'spin -f %s >%N', 'ltl2tgba -B %f >%H'), killed after "
+      "`timeout` seconds; its failure raises tlmp.Error.");
   m.def(
       "read_automaton",
       [](const std::string& text, const std::string& source) {

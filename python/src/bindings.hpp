@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tlmp/abstraction/workspace.hpp"
+#include "tlmp/automata/buchi.hpp"
 #include "tlmp/logic/formula.hpp"
 #include "tlmp/logic/parse.hpp"
 #include "tlmp/logic/semantics.hpp"
@@ -88,6 +89,10 @@ planning::CostModel cost_arg(const std::string& name);
 
 /// An (N, 2) float64 array of points: one copy.
 py::array_t<double> points_array(const std::vector<abstraction::Point>& points);
+
+/// B from an external translator (crosscheck's tool templates, e.g. "spin -f %s >%N"), with a
+/// time-out in seconds; a failure of the tool is a UsageError naming it and the formula.
+automata::Buchi run_translator(const std::string& command, logic::Formula phi, double timeout);
 
 void bind_logic(py::module_& m);
 void bind_automata(py::module_& m);

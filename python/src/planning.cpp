@@ -89,6 +89,9 @@ struct PlanArgs {
   std::size_t max_product_states, max_cycle_work, max_buchi_states;
   unsigned threads;
   std::string exclusive;
+  std::optional<std::string> translator;
+  double timeout;
+  std::optional<automata::Buchi> automaton;
 };
 
 Plan make_plan(py::handle world, py::handle formula, const PlanArgs& a) {
@@ -105,6 +108,13 @@ Plan make_plan(py::handle world, py::handle formula, const PlanArgs& a) {
   options.exclusive = exclusive_arg(a.exclusive);
   options.max_buchi_states = a.max_buchi_states;
   if (a.start) options.start = abstraction::Point(a.start->first, a.start->second);
+  if (a.translator && a.automaton) throw UsageError("give translator or automaton, not both");
+  options.automaton = a.automaton;
+  if (a.translator) {
+    options.translator = [command = *a.translator, timeout = a.timeout](logic::Formula f) {
+      return run_translator(command, f, timeout);
+    };
+  }
   std::shared_ptr<const pl::Scene> scene = scene_arg(world, mesh_arg(a.max_area, a.max_edge, a.min_angle));
   if (!options.start && !scene->world.initial) {
     throw UsageError(scene->label + ": the world has no initial point: give start=(x, y)");
@@ -155,20 +165,26 @@ step when `halts`).)doc")
       [](py::handle world, py::handle formula, const std::string& cost, std::optional<std::pair<double, double>> start,
          double beta, std::optional<double> max_area, std::optional<double> max_edge, std::optional<double> min_angle,
          std::size_t max_product_states, std::size_t max_cycle_work, unsigned threads, const std::string& exclusive,
-         std::size_t max_buchi_states) {
+         std::size_t max_buchi_states, std::optional<std::string> translator, double timeout,
+         std::optional<automata::Buchi> automaton) {
         return make_plan(world, formula,
                          PlanArgs{cost, start, beta, max_area, max_edge, min_angle, max_product_states,
-                                  max_cycle_work, max_buchi_states, threads, exclusive});
+                                  max_cycle_work, max_buchi_states, threads, exclusive, std::move(translator),
+                                  timeout, std::move(automaton)});
       },
       py::arg("world"), py::arg("formula"), py::kw_only(), py::arg("cost") = "hops", py::arg("start") = py::none(),
       py::arg("beta") = 1.0, py::arg("max_area") = py::none(), py::arg("max_edge") = py::none(),
       py::arg("min_angle") = py::none(), py::arg("max_product_states") = automata::ProductOptions{}.max_states,
       py::arg("max_cycle_work") = automata::SearchOptions{}.max_cycle_work, py::arg("threads") = 0u,
       py::arg("exclusive") = "auto", py::arg("max_buchi_states") = pl::TaskOptions{}.max_buchi_states,
+      py::arg("translator") = py::none(), py::arg("timeout") = 10.0, py::arg("automaton") = py::none(),
       "Algorithm 1 (`tlmp plan`): the world (a tlmp.World, triangulated under its mesh and the "
       "mesh keywords, or a tlmp.Triangulation), the formula (tlmp.Formula or text), the start "
       "(default: the world's initial point). An unsatisfiable task gives a Plan with "
-      "satisfiable False and its diagnosis; bad input raises tlmp.Error, limits tlmp.LimitError.");
+      "satisfiable False and its diagnosis; bad input raises tlmp.Error, limits tlmp.LimitError. "
+      "B comes from tlmp's translator, or from `translator` (an external tool's template, as "
+      "translate's) or `automaton` (a tlmp.Buchi, e.g. from read_automaton), as `tlmp plan "
+      "--translator/--automaton`.");
 
   m.def(
       "_plan_seconds_cpp",

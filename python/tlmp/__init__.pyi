@@ -70,6 +70,8 @@ def translate(
     max_states: int = 1000000,
     simplify: bool = True,
     simulation: bool = True,
+    translator: Optional[str] = None,
+    timeout: float = 10.0,
 ) -> Buchi: ...
 def read_automaton(text: str, source: str = "automaton") -> Buchi: ...
 
@@ -137,6 +139,9 @@ def plan(
     threads: int = 0,
     exclusive: str = "auto",
     max_buchi_states: int = ...,
+    translator: Optional[str] = None,
+    timeout: float = 10.0,
+    automaton: Optional[Buchi] = None,
 ) -> Plan: ...
 
 class Trajectory:

@@ -174,3 +174,21 @@ def test_threads_run_plans_in_parallel(example1):
     with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
         parallel = list(pool.map(lambda f: tlmp.plan(t, f).cost, formulas))
     assert parallel == serial
+
+
+def test_external_translator_and_given_automaton(example1):
+    # SPIN's translator (on every machine: install-deps installs spin) as a tool template.
+    f = tlmp.parse("F area1 & G !area2")
+    spin = tlmp.translate(f, translator="spin -f %s >%N")
+    own = tlmp.translate(f)
+    for word in tlmp.random_words(30, seed=3, aps=["area1", "area2"]):
+        assert spin.accepts(word) == own.accepts(word) == f.evaluate(word)
+    # A plan from a given automaton is the plan tlmp makes itself from that automaton.
+    task = "F area1 & F area3"
+    b = tlmp.translate(task, exclusive=[["area1", "area3"]])
+    assert tlmp.plan(example1, task, automaton=b).cost == tlmp.plan(example1, task).cost
+    assert tlmp.plan(example1, task, translator="spin -f %s >%N").satisfiable
+    with pytest.raises(tlmp.Error, match="translator"):
+        tlmp.translate(f, translator="false %s")
+    with pytest.raises(tlmp.Error, match="not both"):
+        tlmp.plan(example1, task, automaton=b, translator="spin -f %s >%N")
