@@ -222,7 +222,9 @@ TEST_CASE("the policy's Dijkstra passes and A* cycles are boost::dijkstra_shorte
     with_cycle_goals += cycles;
     ++by_kind[static_cast<int>(x.costs)];
   });
-  CHECK(with_cycle_goals > 30);
+  // RapidCheck draws a new seed per run: about 40 of the 300 products have goals on cycles on
+  // average (26 seen at the low end), so the bound only asserts that the A* searches ran often.
+  CHECK(with_cycle_goals > 10);
   CHECK(by_kind[0] > 50);
   CHECK(by_kind[1] > 50);
   CHECK(by_kind[2] > 50);
