@@ -55,6 +55,7 @@
 #include "tlmp/planning/plan.hpp"
 
 #include "csv.hpp"
+#include "grid_world.hpp"
 
 namespace {
 
@@ -149,60 +150,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // ---------------------------------------------------------------------------------------------
 // Worlds.
-
-/// The n × n grid of unit cells, each split along its diagonal into two triangles (2n²), built
-/// directly as a Triangulation. Regions a (bottom left), b (bottom right), c (top right) and d
-/// (top left) are blocks of max(1, n/20) × max(1, n/20) cells, max(1, n/20) cells in from the
-/// corners; the start point lies in the centre cell.
-ab::Triangulation grid_world(std::size_t n, ab::Point& start) {
-  const std::size_t block = std::max<std::size_t>(1, n / 20);
-  const std::size_t margin = block;
-  const auto vertex = [n](std::size_t i, std::size_t j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
-  std::vector<ab::Point> vertices;
-  vertices.reserve((n + 1) * (n + 1));
-  for (std::size_t j = 0; j <= n; ++j)
-    for (std::size_t i = 0; i <= n; ++i) vertices.emplace_back(static_cast<double>(i), static_cast<double>(j));
-
-  const auto low = [&](std::size_t k) { return k >= margin && k < margin + block; };
-  const auto high = [&](std::size_t k) { return k + margin + block >= n && k + margin < n; };
-  // Label index: 0 is the empty set, 1 + r the set {r} (the regions are disjoint).
-  const auto label = [&](std::size_t i, std::size_t j) -> std::uint32_t {
-    if (low(i) && low(j)) return 1;
-    if (high(i) && low(j)) return 2;
-    if (high(i) && high(j)) return 3;
-    if (low(i) && high(j)) return 4;
-    return 0;
-  };
-  // Cell (i, j) holds triangle 2(jn + i) = (v00, v10, v11), below the diagonal, and 2(jn + i) + 1
-  // = (v00, v11, v01), above it. Edge k is opposite vertex k.
-  const auto lower = [n](std::size_t i, std::size_t j) { return ab::TriangleId(static_cast<std::uint32_t>(2 * (j * n + i))); };
-  const auto upper = [n](std::size_t i, std::size_t j) { return ab::TriangleId(static_cast<std::uint32_t>(2 * (j * n + i) + 1)); };
-  std::vector<ab::Triangle> triangles(2 * n * n);
-  const auto side = [](ab::Triangle& t, int k, std::optional<ab::TriangleId> across) {
-    t.neighbour[k] = across;
-    t.edge_kind[k] = across ? ab::EdgeKind::Interior : ab::EdgeKind::Boundary;
-  };
-  for (std::size_t j = 0; j < n; ++j) {
-    for (std::size_t i = 0; i < n; ++i) {
-      ab::Triangle& a = triangles[lower(i, j).index()];
-      a.vertex = {vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)};
-      side(a, 0, i + 1 < n ? std::optional(upper(i + 1, j)) : std::nullopt);  // right side
-      side(a, 1, upper(i, j));                                                 // diagonal
-      side(a, 2, j > 0 ? std::optional(upper(i, j - 1)) : std::nullopt);      // bottom side
-      a.label = label(i, j);
-      ab::Triangle& b = triangles[upper(i, j).index()];
-      b.vertex = {vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)};
-      side(b, 0, j + 1 < n ? std::optional(lower(i, j + 1)) : std::nullopt);  // top side
-      side(b, 1, i > 0 ? std::optional(lower(i - 1, j)) : std::nullopt);      // left side
-      side(b, 2, lower(i, j));                                                 // diagonal
-      b.label = label(i, j);
-    }
-  }
-  const double centre = static_cast<double>(n / 2);
-  start = ab::Point(centre + 0.3, centre + 0.6);
-  return ab::Triangulation(std::move(vertices), std::move(triangles), {"a", "b", "c", "d"},
-                           {{}, {0}, {1}, {2}, {3}}, true);
-}
 
 /// Uniform in [0, 1) from the top 53 bits (the same numbers on every platform, as make_world).
 class Random {
@@ -367,7 +314,7 @@ PipelineRun run_pipeline(const ab::Triangulation& t, const au::Buchi& b, const a
 Measured measure(WorldKind world, std::size_t parameter, const Task& task, pl::CostModel cost,
                  const au::SearchOptions& search) {
   ab::Point x0 = ab::Point::Zero();
-  const ab::Triangulation t = world == WorldKind::Grid ? grid_world(parameter, x0) : random_world(static_cast<double>(parameter), x0);
+  const ab::Triangulation t = world == WorldKind::Grid ? tlmp::bench::grid_world(parameter, x0) : random_world(static_cast<double>(parameter), x0);
   // The tasks assume x0 lies in no region (G !c would be violated at once, F a met at once).
   const ab::Location x0_location = t.locate(x0);
   if (!x0_location.triangle || !t.label_names(*x0_location.triangle).empty())

@@ -1,6 +1,6 @@
 #pragma once
-// The n × n benchmark grid of bench_plan (its grid_world, the same world): 2n² triangles,
-// regions a, b, c, d near the corners, the start point in the centre cell.
+// The n × n benchmark grid of bench_plan and bench_bgl: 2n² triangles, regions a, b, c, d near
+// the corners, the start point in the centre cell.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
